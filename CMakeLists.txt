@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: BSD-3-Clause
+cmake_minimum_required(VERSION 3.25)
+project(physplan VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Options. CMakePresets.json names the usual combinations (release, debug, sanitize).
+option(PHYSPLAN_BUILD_TESTS "Build the GoogleTest suite and register it with ctest" ON)
+option(PHYSPLAN_BUILD_BENCH "Build the Google Benchmark executables in bench/" ON)
+option(PHYSPLAN_BUILD_TUTORIALS "Build the tutorials (run by ctest)" ON)
+option(PHYSPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(PHYSPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/PhysplanWarnings.cmake)   # physplan_set_warnings(target)
+include(cmake/PhysplanModule.cmake)     # physplan_add_module(name SOURCES ...)
+
+if(PHYSPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------
+# The modules, in dependency order: nothing below points back up.
+#   lib (physplan::core)  <-  planners (physplan::planners)
+#   lib  <-  physics (physplan::physics: ODE, FCL, yaml-cpp)  <-  knowledge (physplan::knowledge)
+#   lib  <-  metrics (physplan::metrics)
+#   all of the above  <-  bench, tutorials, tests
+add_subdirectory(lib)
+add_subdirectory(planners)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
+  add_subdirectory(physics)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/knowledge/CMakeLists.txt)
+  add_subdirectory(knowledge)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/metrics/CMakeLists.txt)
+  add_subdirectory(metrics)
+endif()
+
+# physplan::physplan brings in every module that exists.
+add_library(physplan INTERFACE)
+add_library(physplan::physplan ALIAS physplan)
+target_link_libraries(physplan INTERFACE physplan_core physplan_planners)
+foreach(module physics knowledge metrics)
+  if(TARGET physplan_${module})
+    target_link_libraries(physplan INTERFACE physplan_${module})
+  endif()
+endforeach()
+
+if(PHYSPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PHYSPLAN_BUILD_TUTORIALS)
+  if(NOT PHYSPLAN_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(tutorials)
+endif()
+add_subdirectory(bench)
+
+include(cmake/PhysplanInstall.cmake OPTIONAL)

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A grid over a projection: the cells of EST's density estimate, KPIECE's coverage and SyCLoP's
+// decomposition. The grid only names cells (a dense Index per occupied cell) and knows their
+// neighbours; a planner keeps whatever it tracks per cell in its own flat arrays, indexed by the
+// cell's Index. Only occupied cells exist.
+//
+// A cell is *interior* when all 2k axis-neighbours (k = dimension) are occupied, *exterior*
+// otherwise (Sucan & Kavraki's KPIECE uses the exterior cells to push the frontier).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "physplan/types.hpp"
+
+namespace physplan {
+
+inline constexpr int kMaxGridDimension = 4;
+using CellCoord = std::array<std::int32_t, kMaxGridDimension>;  // unused axes are 0
+
+class Grid {
+ public:
+  // One cell size per projected axis (1 to kMaxGridDimension axes, each > 0).
+  explicit Grid(std::vector<Real> cell_sizes);
+
+  int dimension() const { return static_cast<int>(cell_sizes_.size()); }
+  Real cell_size(int axis) const { return cell_sizes_[axis]; }
+  // The cell a projected point falls in.
+  CellCoord locate(StateView projected) const;
+  // The index of an occupied cell, or kNoIndex.
+  Index find(const CellCoord& coord) const;
+  // The index of the cell, creating it (and updating its neighbours' counts) if needed.
+  Index add(const CellCoord& coord);
+  void clear();
+
+  Index size() const { return static_cast<Index>(coords_.size()); }
+  const CellCoord& coord(Index cell) const { return coords_[cell]; }
+  // How many of the 2k axis-neighbours are occupied.
+  int neighbour_count(Index cell) const { return neighbours_[cell]; }
+  bool is_interior(Index cell) const { return neighbours_[cell] == 2 * dimension(); }
+  // The occupied axis-neighbours of a cell (at most 2k), appended to `out`.
+  void neighbours(Index cell, std::vector<Index>& out) const;
+
+ private:
+  struct CoordHash {
+    std::size_t operator()(const CellCoord& c) const {
+      std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the four 32-bit coordinates
+      for (std::int32_t v : c) h = (h ^ static_cast<std::uint32_t>(v)) * 1099511628211ULL;
+      return static_cast<std::size_t>(h);
+    }
+  };
+  std::vector<Real> cell_sizes_;
+  std::vector<CellCoord> coords_;
+  std::vector<int> neighbours_;
+  std::unordered_map<CellCoord, Index, CoordHash> index_;
+};
+
+}  // namespace physplan

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The planner interface every physplan planner implements.
+//
+//   Rrt rrt(problem, RrtSettings{});       // settings are validated here (std::invalid_argument)
+//   PlannerResult r = rrt.solve(Budget{.max_iterations = 20000, .max_seconds = 10});
+//
+// or, to watch the tree grow (the tutorials do), call step() yourself:
+//
+//   while (rrt.step() == StepOutcome::kContinue) draw(rrt.tree());
+//
+// Planning failure is a status, never an exception, and the status is always true: kExact only
+// if the path's final state satisfies the goal.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "physplan/control_path.hpp"
+#include "physplan/problem.hpp"
+#include "physplan/rng.hpp"
+
+namespace physplan {
+
+enum class Status {
+  kExact,         // the path's final state satisfies the goal
+  kApproximate,   // the path ends as near the goal as the planner got; goal_distance says how near
+  kNone,          // no path: the budget ran out before anything was built
+  kInvalidStart,  // the start state is out of bounds or invalid
+};
+std::string_view to_string(Status status);
+
+// How long solve() may run. Zero means "no limit" for that field; at least one must be set.
+struct Budget {
+  std::int64_t max_iterations = 0;
+  double max_seconds = 0.0;
+};
+
+// Always on and cheap: the planner updates them as it goes.
+struct Counters {
+  std::int64_t iterations = 0;
+  std::int64_t propagations = 0;   // calls to the propagator
+  std::int64_t valid_steps = 0;    // propagation steps accepted
+  std::int64_t invalid_steps = 0;  // propagation steps that ended a propagation early
+  std::int64_t tree_size = 0;      // nodes (motions) in the planner's data structure
+  double propagate_seconds = 0.0;  // wall time inside the propagator
+  double total_seconds = 0.0;      // wall time inside step() and solve()
+  double other_seconds() const { return total_seconds - propagate_seconds; }
+};
+
+struct PlannerResult {
+  Status status = Status::kNone;
+  ControlPath path;
+  Real goal_distance = 0.0;  // distance of the path's final state to the goal
+  Counters counters;
+  bool solved() const { return status == Status::kExact; }
+};
+
+enum class StepOutcome { kContinue, kSolved };
+
+class Planner {
+ public:
+  Planner(const Problem& problem, std::uint64_t seed);
+  virtual ~Planner() = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  virtual std::string_view name() const = 0;
+  // One iteration of the algorithm. Returns kSolved once a node satisfies the goal.
+  StepOutcome step();
+  // Iterates until solved or the budget is spent; can be called again to continue.
+  PlannerResult solve(const Budget& budget);
+  // The best path found so far (exact if solved).
+  PlannerResult result() const;
+  // Forgets everything grown so far and reseeds the generator: the next solve() starts afresh.
+  void clear();
+
+  const Problem& problem() const { return problem_; }
+  const Counters& counters() const { return counters_; }
+  bool solved() const { return solved_; }
+  void reseed(std::uint64_t seed);
+
+ protected:
+  // What a concrete planner implements. setup() builds the initial data structure from the
+  // start state (called lazily before the first iteration, and again after clear()).
+  virtual void setup() = 0;
+  virtual StepOutcome iterate() = 0;
+  virtual void reset() = 0;  // drop the data structure
+  // The path to the best node so far and its goal distance.
+  virtual ControlPath best_path(Real& goal_distance) const = 0;
+
+  // The propagator call every planner goes through: it keeps the counters true.
+  int propagate(StateView from, ControlView u, int steps, MutableStateView to,
+                MutableStateView trajectory = {});
+  // A random number of propagation steps in [min_control_steps, max_control_steps].
+  int sample_steps() { return static_cast<int>(rng_.uniform_int(problem_.min_control_steps,
+                                                                 problem_.max_control_steps)); }
+  void mark_solved() { solved_ = true; }
+
+  Problem problem_;
+  Rng rng_;
+  Counters counters_;
+
+ private:
+  bool is_set_up_ = false;
+  bool start_valid_ = true;
+  bool solved_ = false;
+  std::uint64_t seed_;
+};
+
+}  // namespace physplan

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A planning problem: start, goal, spaces, propagator, and the duration limits of a control.
+//
+// A Problem refers to its parts; it does not own them. A *system* (point_mass::PointMassSystem,
+// physics::PushSystem) owns them and hands out problems, and must outlive every planner using
+// them. The propagator is not thread-safe: give each planner (each thread) its own system.
+#pragma once
+
+#include <vector>
+
+#include "physplan/control_space.hpp"
+#include "physplan/goal.hpp"
+#include "physplan/projection.hpp"
+#include "physplan/propagator.hpp"
+#include "physplan/state_space.hpp"
+
+namespace physplan {
+
+struct Problem {
+  const StateSpace* state_space = nullptr;
+  const ControlSpace* control_space = nullptr;
+  Propagator* propagator = nullptr;
+  const Goal* goal = nullptr;
+  // The projection used by coverage-based planners (EST, KPIECE) and SyCLoP's decomposition.
+  // Null means "the state space's metric embedding".
+  const Projection* projection = nullptr;
+  std::vector<Real> start;
+  int min_control_steps = 1;   // a control lasts min..max propagation steps
+  int max_control_steps = 10;
+
+  Real step_size() const { return propagator->step_size(); }
+  const Projection& coverage_projection() const {
+    return projection != nullptr ? *projection : state_space->metric();
+  }
+  // Throws std::invalid_argument naming the first missing or inconsistent part.
+  void validate() const;
+};
+
+}  // namespace physplan

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A tiny SVG writer for pictures of planar worlds: obstacles, trees, paths. World coordinates
+// (y up) are mapped onto a canvas (y down). Drawing lives here and in the programs that draw,
+// never inside an algorithm.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "physplan/types.hpp"
+
+namespace physplan {
+
+class Svg {
+ public:
+  // The world box [x_min, x_max] x [y_min, y_max] is drawn `width_px` pixels wide.
+  Svg(Real x_min, Real y_min, Real x_max, Real y_max, int width_px = 600);
+
+  // `style` is SVG presentation attributes, e.g. R"(fill="#888" stroke="none")".
+  void rect(Real x0, Real y0, Real x1, Real y1, const std::string& style);
+  void circle(Real cx, Real cy, Real r, const std::string& style);
+  void line(Real x0, Real y0, Real x1, Real y1, const std::string& style);
+  void polyline(const std::vector<std::pair<Real, Real>>& points, const std::string& style);
+  void polygon(const std::vector<std::pair<Real, Real>>& points, const std::string& style);
+  void text(Real x, Real y, const std::string& text, const std::string& style = "");
+  // Raw SVG markup, in canvas pixels (for animation elements and the like).
+  void raw(const std::string& markup) { body_ += markup; }
+
+  Real px(Real x) const { return (x - x_min_) * scale_; }
+  Real py(Real y) const { return (y_max_ - y) * scale_; }
+  Real scale() const { return scale_; }
+
+  std::string str() const;
+  // Writes the picture; throws std::runtime_error naming the file if it cannot be written.
+  void save(const std::string& path) const;
+
+ private:
+  Real x_min_, y_min_, x_max_, y_max_, scale_;
+  int width_px_, height_px_;
+  std::string body_;
+};
+
+}  // namespace physplan

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The planner's tree as flat arrays: node i has a state, the control and number of steps that
+// reached it from its parent, and the parent's index (kNoIndex for the root). No node objects,
+// no pointers: a tree of 100k states of 70 numbers is one vector of 7M doubles.
+#pragma once
+
+#include <vector>
+
+#include "physplan/control_path.hpp"
+#include "physplan/types.hpp"
+
+namespace physplan {
+
+class Tree {
+ public:
+  Tree(int state_dimension, int control_dimension);
+
+  Index add_root(StateView x);
+  Index add(Index parent, StateView x, ControlView u, int steps);
+  void clear();
+  void reserve(Index nodes);
+
+  Index size() const { return static_cast<Index>(parents_.size()); }
+  int state_dimension() const { return state_dim_; }
+  int control_dimension() const { return control_dim_; }
+  StateView state(Index i) const {
+    return {states_.data() + static_cast<std::size_t>(i) * state_dim_,
+            static_cast<std::size_t>(state_dim_)};
+  }
+  ControlView control(Index i) const {
+    return {controls_.data() + static_cast<std::size_t>(i) * control_dim_,
+            static_cast<std::size_t>(control_dim_)};
+  }
+  int steps(Index i) const { return steps_[i]; }
+  Index parent(Index i) const { return parents_[i]; }
+  Index depth(Index i) const;
+
+  // The control path from the root to node `i`.
+  ControlPath path_to(Index i, Real step_size) const;
+
+  // Bytes held per node (states, controls, steps, parent), for the memory figures.
+  std::size_t bytes_per_node() const {
+    return sizeof(Real) * static_cast<std::size_t>(state_dim_ + control_dim_) + sizeof(int) +
+           sizeof(Index);
+  }
+
+ private:
+  int state_dim_;
+  int control_dim_;
+  std::vector<Real> states_;
+  std::vector<Real> controls_;
+  std::vector<int> steps_;
+  std::vector<Index> parents_;
+};
+
+}  // namespace physplan

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "physplan/nearest.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace physplan {
+
+// ---------------------------------------------------------------------------------------------
+// LinearNearest: the reference. Every other structure must agree with it (tests check).
+
+void LinearNearest::add(StateView key, Index id) {
+  keys_.insert(keys_.end(), key.begin(), key.end());
+  ids_.push_back(id);
+}
+
+Index LinearNearest::nearest(StateView query) const {
+  Index best = kNoIndex;
+  Real best_d2 = std::numeric_limits<Real>::infinity();
+  const auto dim = static_cast<std::size_t>(dim_);
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    const Real d2 = squared_distance(query, {keys_.data() + i * dim, dim});
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = ids_[i];
+    }
+  }
+  return best;
+}
+
+void LinearNearest::clear() {
+  keys_.clear();
+  ids_.clear();
+}
+
+// ---------------------------------------------------------------------------------------------
+// KdTreeNearest: Bentley & Saxe, "Decomposable searching problems I: static-to-dynamic
+// transformation", J. Algorithms 1980. Keys live in static k-d trees of sizes B, 2B, 4B, ...
+// (B = kBufferSize), like the digits of a binary counter; a full buffer carries into the first
+// empty level, merging every smaller level with it. A query asks every level and the buffer.
+
+KdTreeNearest::KdTreeNearest(int dimension) : dim_(dimension) {
+  check(dimension >= 1 && dimension <= 255, "KdTreeNearest: dimension " +
+                                                std::to_string(dimension) +
+                                                " is outside 1..255");
+  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize * dim_));
+  buffer_ids_.reserve(kBufferSize);
+}
+
+void KdTreeNearest::add(StateView key, Index id) {
+  buffer_keys_.insert(buffer_keys_.end(), key.begin(), key.end());
+  buffer_ids_.push_back(id);
+  ++size_;
+  if (static_cast<int>(buffer_ids_.size()) < kBufferSize) return;
+
+  // Carry: the buffer and levels 0..j-1 (all full) become level j.
+  std::size_t j = 0;
+  while (j < levels_.size() && !levels_[j].empty()) ++j;
+  if (j == levels_.size()) levels_.emplace_back();
+  std::vector<Real> keys = std::move(buffer_keys_);
+  std::vector<Index> ids = std::move(buffer_ids_);
+  for (std::size_t i = 0; i < j; ++i) {
+    keys.insert(keys.end(), levels_[i].keys.begin(), levels_[i].keys.end());
+    ids.insert(ids.end(), levels_[i].ids.begin(), levels_[i].ids.end());
+    levels_[i] = StaticTree{};
+  }
+  build(levels_[j], keys, ids);
+  buffer_keys_.clear();
+  buffer_ids_.clear();
+  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize * dim_));
+  buffer_ids_.reserve(kBufferSize);
+}
+
+void KdTreeNearest::build(StaticTree& tree, std::vector<Real>& keys,
+                          std::vector<Index>& ids) const {
+  const auto n = static_cast<int>(ids.size());
+  const auto dim = static_cast<std::size_t>(dim_);
+  std::vector<Index> order(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  tree.split_axis.assign(static_cast<std::size_t>(n), 0);
+  build_range(tree, order, keys, 0, n);
+  // Lay keys and ids out in the tree's order.
+  tree.keys.resize(keys.size());
+  tree.ids.resize(ids.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto src = static_cast<std::size_t>(order[i]);
+    std::copy_n(keys.begin() + static_cast<std::ptrdiff_t>(src * dim), dim,
+                tree.keys.begin() + static_cast<std::ptrdiff_t>(i * dim));
+    tree.ids[i] = ids[src];
+  }
+}
+
+void KdTreeNearest::build_range(StaticTree& tree, std::vector<Index>& order,
+                                const std::vector<Real>& keys, int lo, int hi) const {
+  if (hi - lo <= kLeafSize) return;
+  const auto dim = static_cast<std::size_t>(dim_);
+  // Split on the axis of widest spread, at the median.
+  int axis = 0;
+  Real widest = -1.0;
+  for (int a = 0; a < dim_; ++a) {
+    Real low = std::numeric_limits<Real>::infinity();
+    Real high = -low;
+    for (int i = lo; i < hi; ++i) {
+      const Real v = keys[static_cast<std::size_t>(order[static_cast<std::size_t>(i)]) * dim +
+                          static_cast<std::size_t>(a)];
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+    if (high - low > widest) {
+      widest = high - low;
+      axis = a;
+    }
+  }
+  const int mid = (lo + hi) / 2;
+  std::nth_element(order.begin() + lo, order.begin() + mid, order.begin() + hi,
+                   [&](Index a, Index b) {
+                     return keys[static_cast<std::size_t>(a) * dim + static_cast<std::size_t>(axis)] <
+                            keys[static_cast<std::size_t>(b) * dim + static_cast<std::size_t>(axis)];
+                   });
+  tree.split_axis[static_cast<std::size_t>(mid)] = static_cast<std::uint8_t>(axis);
+  build_range(tree, order, keys, lo, mid);
+  build_range(tree, order, keys, mid + 1, hi);
+}
+
+void KdTreeNearest::search(const StaticTree& tree, const Real* query, int lo, int hi,
+                           Real& best_d2, Index& best_id) const {
+  const auto dim = static_cast<std::size_t>(dim_);
+  const StateView q{query, dim};
+  if (hi - lo <= kLeafSize) {
+    for (int i = lo; i < hi; ++i) {
+      const Real d2 = squared_distance(q, {tree.keys.data() + static_cast<std::size_t>(i) * dim, dim});
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best_id = tree.ids[static_cast<std::size_t>(i)];
+      }
+    }
+    return;
+  }
+  const int mid = (lo + hi) / 2;
+  const Real* split = tree.keys.data() + static_cast<std::size_t>(mid) * dim;
+  const Real d2 = squared_distance(q, {split, dim});
+  if (d2 < best_d2) {
+    best_d2 = d2;
+    best_id = tree.ids[static_cast<std::size_t>(mid)];
+  }
+  const int axis = tree.split_axis[static_cast<std::size_t>(mid)];
+  const Real diff = query[axis] - split[axis];
+  // Search the query's side first; the other side only if the splitting plane is nearer than
+  // the best found so far.
+  if (diff < 0.0) {
+    search(tree, query, lo, mid, best_d2, best_id);
+    if (diff * diff < best_d2) search(tree, query, mid + 1, hi, best_d2, best_id);
+  } else {
+    search(tree, query, mid + 1, hi, best_d2, best_id);
+    if (diff * diff < best_d2) search(tree, query, lo, mid, best_d2, best_id);
+  }
+}
+
+Index KdTreeNearest::nearest(StateView query) const {
+  Index best_id = kNoIndex;
+  Real best_d2 = std::numeric_limits<Real>::infinity();
+  const auto dim = static_cast<std::size_t>(dim_);
+  for (std::size_t i = 0; i < buffer_ids_.size(); ++i) {
+    const Real d2 = squared_distance(query, {buffer_keys_.data() + i * dim, dim});
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best_id = buffer_ids_[i];
+    }
+  }
+  for (const StaticTree& tree : levels_) {
+    if (tree.empty()) continue;
+    search(tree, query.data(), 0, static_cast<int>(tree.ids.size()), best_d2, best_id);
+  }
+  return best_id;
+}
+
+void KdTreeNearest::clear() {
+  buffer_keys_.clear();
+  buffer_ids_.clear();
+  levels_.clear();
+  size_ = 0;
+}
+
+std::unique_ptr<NearestNeighbors> make_nearest(NearestKind kind, int dimension) {
+  switch (kind) {
+    case NearestKind::kLinear: return std::make_unique<LinearNearest>(dimension);
+    case NearestKind::kKdTree: return std::make_unique<KdTreeNearest>(dimension);
+  }
+  throw std::invalid_argument("make_nearest: unknown NearestKind");
+}
+
+}  // namespace physplan

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "physplan/planner.hpp"
+
+namespace physplan {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+std::string_view to_string(Status status) {
+  switch (status) {
+    case Status::kExact: return "exact";
+    case Status::kApproximate: return "approximate";
+    case Status::kNone: return "none";
+    case Status::kInvalidStart: return "invalid start";
+  }
+  return "unknown";
+}
+
+Planner::Planner(const Problem& problem, std::uint64_t seed)
+    : problem_(problem), rng_(seed), seed_(seed) {
+  problem_.validate();
+}
+
+StepOutcome Planner::step() {
+  if (solved_) return StepOutcome::kSolved;
+  const auto t0 = Clock::now();
+  if (!is_set_up_) {
+    start_valid_ = problem_.state_space->within_bounds(problem_.start) &&
+                   problem_.propagator->is_valid(problem_.start);
+    if (start_valid_) setup();
+    is_set_up_ = true;
+  }
+  if (!start_valid_) return StepOutcome::kContinue;  // nothing can grow from an invalid start
+  const StepOutcome outcome = iterate();
+  ++counters_.iterations;
+  if (outcome == StepOutcome::kSolved) solved_ = true;
+  counters_.total_seconds += seconds_since(t0);
+  return solved_ ? StepOutcome::kSolved : StepOutcome::kContinue;
+}
+
+PlannerResult Planner::solve(const Budget& budget) {
+  check(budget.max_iterations >= 0, "Budget.max_iterations: expected >= 0 (0 = no limit)");
+  check(budget.max_seconds >= 0.0, "Budget.max_seconds: expected >= 0 (0 = no limit)");
+  check(budget.max_iterations > 0 || budget.max_seconds > 0.0,
+        "Budget: set max_iterations or max_seconds (or both); an empty budget never ends");
+  const auto t0 = Clock::now();
+  for (std::int64_t i = 0; budget.max_iterations == 0 || i < budget.max_iterations; ++i) {
+    if (step() == StepOutcome::kSolved) break;
+    if (!start_valid_) break;
+    if (budget.max_seconds > 0.0 && seconds_since(t0) >= budget.max_seconds) break;
+  }
+  return result();
+}
+
+PlannerResult Planner::result() const {
+  PlannerResult r;
+  r.counters = counters_;
+  if (is_set_up_ && !start_valid_) {
+    r.status = Status::kInvalidStart;
+    return r;
+  }
+  if (!is_set_up_) return r;  // kNone: nothing was grown yet
+  r.path = best_path(r.goal_distance);
+  // The status is checked, not assumed: exact only if the final state satisfies the goal.
+  if (solved_ && !r.path.empty() && problem_.goal->is_satisfied(r.path.final_state())) {
+    r.status = Status::kExact;
+  } else if (!r.path.empty()) {
+    r.status = Status::kApproximate;
+  }
+  return r;
+}
+
+void Planner::clear() {
+  reset();
+  counters_ = Counters{};
+  rng_.reseed(seed_);
+  is_set_up_ = false;
+  solved_ = false;
+}
+
+void Planner::reseed(std::uint64_t seed) {
+  seed_ = seed;
+  rng_.reseed(seed);
+}
+
+int Planner::propagate(StateView from, ControlView u, int steps, MutableStateView to,
+                       MutableStateView trajectory) {
+  const auto t0 = Clock::now();
+  const int valid = problem_.propagator->propagate_while_valid(from, u, steps, to, trajectory);
+  counters_.propagate_seconds += seconds_since(t0);
+  ++counters_.propagations;
+  counters_.valid_steps += valid;
+  if (valid < steps) ++counters_.invalid_steps;
+  return valid;
+}
+
+}  // namespace physplan

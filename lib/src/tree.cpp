@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "physplan/tree.hpp"
+
+#include <algorithm>
+
+namespace physplan {
+
+Tree::Tree(int state_dimension, int control_dimension)
+    : state_dim_(state_dimension), control_dim_(control_dimension) {
+  check(state_dimension > 0, "Tree: expected a positive state dimension");
+  check(control_dimension > 0, "Tree: expected a positive control dimension");
+}
+
+Index Tree::add_root(StateView x) {
+  check(parents_.empty(), "Tree::add_root: the tree already has a root; call clear() first");
+  states_.insert(states_.end(), x.begin(), x.end());
+  controls_.insert(controls_.end(), static_cast<std::size_t>(control_dim_), 0.0);
+  steps_.push_back(0);
+  parents_.push_back(kNoIndex);
+  return 0;
+}
+
+Index Tree::add(Index parent, StateView x, ControlView u, int steps) {
+  states_.insert(states_.end(), x.begin(), x.end());
+  controls_.insert(controls_.end(), u.begin(), u.end());
+  steps_.push_back(steps);
+  parents_.push_back(parent);
+  return size() - 1;
+}
+
+void Tree::clear() {
+  states_.clear();
+  controls_.clear();
+  steps_.clear();
+  parents_.clear();
+}
+
+void Tree::reserve(Index nodes) {
+  const auto n = static_cast<std::size_t>(nodes);
+  states_.reserve(n * static_cast<std::size_t>(state_dim_));
+  controls_.reserve(n * static_cast<std::size_t>(control_dim_));
+  steps_.reserve(n);
+  parents_.reserve(n);
+}
+
+Index Tree::depth(Index i) const {
+  Index d = 0;
+  for (Index p = parents_[i]; p != kNoIndex; p = parents_[p]) ++d;
+  return d;
+}
+
+ControlPath Tree::path_to(Index i, Real step_size) const {
+  // Walk up to the root, then write the nodes out root first.
+  std::vector<Index> chain;
+  for (Index n = i; n != kNoIndex; n = parents_[n]) chain.push_back(n);
+  std::reverse(chain.begin(), chain.end());
+
+  ControlPath path;
+  path.state_dimension = state_dim_;
+  path.control_dimension = control_dim_;
+  path.step_size = step_size;
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const StateView x = state(chain[k]);
+    path.states.insert(path.states.end(), x.begin(), x.end());
+    if (k == 0) continue;  // the root has no incoming control
+    const ControlView u = control(chain[k]);
+    path.controls.insert(path.controls.end(), u.begin(), u.end());
+    path.steps.push_back(steps_[chain[k]]);
+  }
+  return path;
+}
+
+}  // namespace physplan

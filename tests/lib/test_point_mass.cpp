@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "physplan/replay.hpp"
+#include "physplan/systems/point_mass.hpp"
+
+namespace physplan {
+namespace {
+
+using point_mass::PointMassSystem;
+
+TEST(PointMass, ConstantForceInFreeSpaceMatchesTheClosedForm) {
+  PointMassSystem system(point_mass::open_field());
+  const std::vector<Real> from{1, 1, 0, 0}, u{0.5, 0.25};
+  std::vector<Real> to(4);
+  const int steps = system.propagator().propagate_while_valid(from, u, 10, to);
+  ASSERT_EQ(steps, 10);
+  const Real t = 1.0;  // 10 steps of 0.1 s
+  EXPECT_NEAR(to[0], 1 + 0.5 * 0.5 * t * t, 1e-12);
+  EXPECT_NEAR(to[1], 1 + 0.5 * 0.25 * t * t, 1e-12);
+  EXPECT_NEAR(to[2], 0.5 * t, 1e-12);
+  EXPECT_NEAR(to[3], 0.25 * t, 1e-12);
+}
+
+TEST(PointMass, StopsBeforeTheWallAndReportsTheValidPrefix) {
+  PointMassSystem system(point_mass::narrow_passage());
+  // From (4.05, 1) at 1 m/s towards the wall at x = 4.8: it gets there within the first second.
+  const std::vector<Real> from{4.05, 1.0, 1.0, 0.0}, u{0.0, 0.0};
+  std::vector<Real> to(4), trajectory(4 * 20);
+  const int steps = system.propagator().propagate_while_valid(from, u, 20, to, trajectory);
+  EXPECT_EQ(steps, 7);  // x = 4.75 after 7 steps; the 8th would end at 4.85, inside the wall
+  EXPECT_NEAR(to[0], 4.75, 1e-12);
+  EXPECT_EQ(trajectory[4 * 6 + 0], to[0]);
+}
+
+TEST(PointMass, ChordTestCatchesATunnellingStep) {
+  point_mass::Scene scene = point_mass::open_field();
+  scene.step_size = 1.0;  // a 2 m step would jump a 1 m wide box
+  PointMassSystem system(scene);
+  const std::vector<Real> from{2.0, 4.0, 2.0, 0.0}, u{0.0, 0.0};
+  std::vector<Real> to(4);
+  EXPECT_EQ(system.propagator().propagate_while_valid(from, u, 1, to), 0);
+}
+
+TEST(PointMass, SpeedLimitEndsPropagation) {
+  PointMassSystem system(point_mass::open_field());
+  const std::vector<Real> from{1, 1, 1.95, 0}, u{1.0, 0.0};
+  std::vector<Real> to(4);
+  EXPECT_EQ(system.propagator().propagate_while_valid(from, u, 10, to), 0);
+}
+
+TEST(PointMass, SceneValidationNamesTheField) {
+  point_mass::Scene scene = point_mass::open_field();
+  scene.mass = -1.0;
+  try {
+    PointMassSystem system(scene);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mass"), std::string::npos);
+  }
+  scene = point_mass::open_field();
+  scene.start = {3.5, 3.0};  // inside the first box
+  EXPECT_THROW(PointMassSystem{scene}, std::invalid_argument);
+  EXPECT_THROW(point_mass::scene_by_name("nowhere"), std::invalid_argument);
+}
+
+TEST(Replay, ReproducesAHandMadePathBitForBit) {
+  PointMassSystem system(point_mass::open_field());
+  const Problem problem = system.problem();
+  ControlPath path;
+  path.state_dimension = 4;
+  path.control_dimension = 2;
+  path.step_size = 0.1;
+  path.states = problem.start;
+  std::vector<Real> x = problem.start, next(4);
+  const std::vector<std::vector<Real>> controls{{1, 1}, {0.5, -0.2}, {-1, 1}};
+  for (const auto& u : controls) {
+    ASSERT_EQ(system.propagator().propagate_while_valid(x, u, 8, next), 8);
+    path.controls.insert(path.controls.end(), u.begin(), u.end());
+    path.steps.push_back(8);
+    path.states.insert(path.states.end(), next.begin(), next.end());
+    x = next;
+  }
+  const ReplayReport report = replay(problem, path);
+  EXPECT_TRUE(report.all_steps_valid);
+  EXPECT_EQ(report.max_state_error, 0.0);
+  EXPECT_FALSE(report.reaches_goal);
+  EXPECT_FALSE(report.ok());
+
+  path.states[7] += 1e-3;  // tamper with a stored state
+  EXPECT_GT(replay(problem, path).max_state_error, 0.0);
+}
+
+}  // namespace
+}  // namespace physplan

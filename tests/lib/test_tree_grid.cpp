@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "physplan/grid.hpp"
+#include "physplan/tree.hpp"
+
+namespace physplan {
+namespace {
+
+TEST(Tree, PathToFollowsParentsFromTheRoot) {
+  Tree tree(2, 1);
+  tree.add_root(std::vector<Real>{0, 0});
+  const Index a = tree.add(0, std::vector<Real>{1, 0}, std::vector<Real>{0.5}, 3);
+  tree.add(0, std::vector<Real>{0, 1}, std::vector<Real>{-0.5}, 2);  // a sibling branch
+  const Index c = tree.add(a, std::vector<Real>{2, 0}, std::vector<Real>{0.25}, 4);
+
+  const ControlPath path = tree.path_to(c, 0.1);
+  ASSERT_EQ(path.segment_count(), 2);
+  EXPECT_EQ(path.states, (std::vector<Real>{0, 0, 1, 0, 2, 0}));
+  EXPECT_EQ(path.controls, (std::vector<Real>{0.5, 0.25}));
+  EXPECT_EQ(path.steps, (std::vector<int>{3, 4}));
+  EXPECT_DOUBLE_EQ(path.duration(), 0.7);
+  EXPECT_EQ(tree.depth(c), 2);
+  EXPECT_EQ(tree.parent(a), 0);
+}
+
+TEST(Tree, PathToTheRootIsEmptyAndRootIsUnique) {
+  Tree tree(3, 2);
+  tree.add_root(std::vector<Real>{1, 2, 3});
+  const ControlPath path = tree.path_to(0, 0.1);
+  EXPECT_TRUE(path.empty());
+  EXPECT_EQ(path.final_state()[2], 3.0);
+  EXPECT_THROW(tree.add_root(std::vector<Real>{1, 2, 3}), std::invalid_argument);
+  tree.clear();
+  EXPECT_EQ(tree.size(), 0);
+}
+
+TEST(Tree, StoresStatesContiguously) {
+  Tree tree(70, 2);
+  std::vector<Real> x(70, 1.0);
+  tree.add_root(x);
+  for (int i = 1; i < 100; ++i) tree.add(i - 1, x, std::vector<Real>{0, 0}, 1);
+  EXPECT_EQ(tree.state(1).data(), tree.state(0).data() + 70);
+  EXPECT_LE(tree.bytes_per_node(), 70 * sizeof(Real) + 64);
+}
+
+TEST(Grid, LocatesPointsInCellsIncludingNegativeOnes) {
+  Grid grid({1.0, 2.0});
+  const CellCoord c = grid.locate(std::vector<Real>{-0.5, 3.9});
+  EXPECT_EQ(c[0], -1);
+  EXPECT_EQ(c[1], 1);
+}
+
+TEST(Grid, CountsNeighboursAndTellsInteriorFromExterior) {
+  Grid grid({1.0, 1.0});
+  const Index centre = grid.add({0, 0});
+  EXPECT_FALSE(grid.is_interior(centre));
+  grid.add({1, 0});
+  grid.add({-1, 0});
+  grid.add({0, 1});
+  EXPECT_EQ(grid.neighbour_count(centre), 3);
+  EXPECT_FALSE(grid.is_interior(centre));
+  grid.add({0, -1});
+  EXPECT_TRUE(grid.is_interior(centre));
+  EXPECT_EQ(grid.neighbour_count(grid.find({1, 0})), 1);
+  EXPECT_EQ(grid.add({0, 0}), centre);  // adding again finds the cell
+  std::vector<Index> n;
+  grid.neighbours(centre, n);
+  EXPECT_EQ(n.size(), 4u);
+  EXPECT_EQ(grid.find({5, 5}), kNoIndex);
+}
+
+TEST(Grid, RejectsBadCellSizes) {
+  EXPECT_THROW(Grid({}), std::invalid_argument);
+  EXPECT_THROW(Grid({1.0, -1.0}), std::invalid_argument);
+  EXPECT_THROW(Grid({1, 1, 1, 1, 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace physplan
