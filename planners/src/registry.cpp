@@ -89,11 +89,19 @@ std::unique_ptr<Planner> make_rrt(const Problem& problem, Parameters& p) {
   return std::make_unique<Rrt>(problem, s);
 }
 
+// -- EST and KPIECE (planner engineers: add make_est, make_kpiece here) --
+// -- end EST and KPIECE --
+
+// -- SyCLoP (planner engineers: add make_syclop_rrt, make_syclop_est here) --
+// -- end SyCLoP --
+
 struct Registry {
   std::mutex mutex;
   std::vector<PlannerEntry> entries;
   Registry() {
     entries.push_back({"rrt", "kinodynamic RRT (LaValle and Kuffner 2001)", make_rrt});
+    // -- EST and KPIECE entries --
+    // -- SyCLoP entries --
   }
 };
 

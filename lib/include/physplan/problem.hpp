@@ -21,8 +21,8 @@ struct Problem {
   const ControlSpace* control_space = nullptr;
   Propagator* propagator = nullptr;
   const Goal* goal = nullptr;
-  // The projection used by coverage-based planners (EST, KPIECE) and SyCLoP's decomposition.
-  // Null means "the state space's metric embedding".
+  // The projection used by coverage-based planners (EST, KPIECE) and, over its first two axes,
+  // SyCLoP's workspace decomposition (the robot's x, y). Null: the state space's metric.
   const Projection* projection = nullptr;
   std::vector<Real> start;
   int min_control_steps = 1;   // a control lasts min..max propagation steps

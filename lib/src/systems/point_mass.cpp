@@ -142,7 +142,8 @@ PointMassSystem::PointMassSystem(Scene scene)
       state_space_(make_state_space(scene_)),
       control_space_({-scene_.max_force, -scene_.max_force}, {scene_.max_force, scene_.max_force}),
       propagator_(scene_),
-      goal_({0, 1}, {scene_.goal[0], scene_.goal[1]}, scene_.goal_radius, {0, 1}, 4) {}
+      goal_({0, 1}, {scene_.goal[0], scene_.goal[1]}, scene_.goal_radius, {0, 1}, 4),
+      position_({0, 1}, {1.0, 1.0}, {scene_.x_min, scene_.y_min}, {scene_.x_max, scene_.y_max}) {}
 
 Problem PointMassSystem::problem() {
   Problem p;
@@ -150,6 +151,7 @@ Problem PointMassSystem::problem() {
   p.control_space = &control_space_;
   p.propagator = &propagator_;
   p.goal = &goal_;
+  p.projection = &position_;
   p.start = {scene_.start[0], scene_.start[1], 0.0, 0.0};
   p.min_control_steps = scene_.min_control_steps;
   p.max_control_steps = scene_.max_control_steps;

@@ -80,6 +80,8 @@ class PointMassSystem {
   const ControlSpace& control_space() const { return control_space_; }
   PointMassPropagator& propagator() { return propagator_; }
   const BallGoal& goal() const { return goal_; }
+  // The position (x, y): the projection of EST, KPIECE and SyCLoP's decomposition.
+  const CoordinateProjection& position_projection() const { return position_; }
 
  private:
   Scene scene_;
@@ -87,6 +89,7 @@ class PointMassSystem {
   ControlSpace control_space_;
   PointMassPropagator propagator_;
   BallGoal goal_;
+  CoordinateProjection position_;
 };
 
 // Draws the room, the obstacles, the start and the goal; returns the canvas to draw more on.
