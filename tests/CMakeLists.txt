@@ -14,3 +14,10 @@ endfunction()
 
 add_subdirectory(lib)
 add_subdirectory(planners)
+add_subdirectory(metrics)
+
+# physics (owned by physics engineer) ------------------------------------------------------
+if(TARGET physplan_physics)
+  add_subdirectory(physics)
+endif()
+# end physics ------------------------------------------------------------------------------

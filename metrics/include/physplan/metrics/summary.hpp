@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Honest statistics over runs: success rate, mean and median with 95 % confidence intervals, and
+// the Mann-Whitney U test, so that "KPIECE is fastest" comes with a p-value, not a mean of 10.
+#pragma once
+
+#include <vector>
+
+#include "physplan/types.hpp"
+
+namespace physplan::metrics {
+
+struct Interval {
+  Real low = 0.0, high = 0.0;
+};
+
+struct Statistics {
+  int n = 0;
+  Real mean = 0.0, median = 0.0, stddev = 0.0, min = 0.0, max = 0.0;
+  Interval mean_ci;    // 95 %, Student's t (needs n >= 2; else the mean itself)
+  Interval median_ci;  // 95 %, distribution-free, from order statistics (binomial)
+};
+
+// Statistics of the finite values in `values` (NaN and infinities are skipped).
+Statistics describe(std::vector<Real> values);
+
+// Success rate with a 95 % Wilson score interval.
+struct Rate {
+  int successes = 0, trials = 0;
+  Real rate = 0.0;
+  Interval ci;
+};
+Rate success_rate(int successes, int trials);
+
+// Two-sided Mann-Whitney U test of "a and b come from the same distribution". Exact p-value when
+// both samples have at most 20 values and there are no ties; the normal approximation with tie
+// and continuity corrections otherwise. p = 1 when either sample is empty.
+struct UTest {
+  Real u = 0.0;        // U of sample a
+  Real p_value = 1.0;
+  bool exact = false;
+};
+UTest mann_whitney_u(const std::vector<Real>& a, const std::vector<Real>& b);
+
+}  // namespace physplan::metrics

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The metrics against values computed by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physplan/metrics/metrics.hpp"
+#include "physplan/metrics/summary.hpp"
+#include "physplan/systems/point_mass.hpp"
+
+namespace physplan::metrics {
+namespace {
+
+using point_mass::PointMassSystem;
+
+// One segment of constant force F from rest in free space, duration T = n dt:
+// distance covered eps = F T^2 / (2 m); action = |F| T eps; power = F . d / T = |F| eps / T.
+TEST(Metrics, ConstantForceFromRestHasAnalyticActionAndPower) {
+  PointMassSystem system(point_mass::open_field());
+  const Problem problem = system.problem();  // start (1, 1) at rest, m = 1, dt = 0.1
+  ControlPath path;
+  path.state_dimension = 4;
+  path.control_dimension = 2;
+  path.step_size = 0.1;
+  path.states = problem.start;
+  std::vector<Real> end(4);
+  const std::vector<Real> u{0.6, 0.8};  // |F| = 1
+  ASSERT_EQ(system.propagator().propagate_while_valid(problem.start, u, 10, end), 10);
+  path.states.insert(path.states.end(), end.begin(), end.end());
+  path.controls = u;
+  path.steps = {10};
+
+  const Trajectory t = record(problem, path);
+  ASSERT_TRUE(t.all_steps_valid);
+  ASSERT_EQ(t.steps(), 10);
+  const Real T = 1.0, eps = 1.0 * T * T / 2.0;
+  EXPECT_NEAR(duration(t), T, 1e-12);
+  EXPECT_NEAR(path_length(t), eps, 1e-12);  // a straight line
+  EXPECT_NEAR(action(t), 1.0 * T * eps, 1e-12);
+  EXPECT_NEAR(power(t), 1.0 * eps / T, 1e-12);
+  // Constant acceleration: zero jerk everywhere (no force switch inside one segment).
+  EXPECT_NEAR(smoothness(t), 0.0, 1e-9);
+}
+
+// Two segments by hand: +F for 5 steps, then -F for 5 steps along x, from rest.
+TEST(Metrics, TwoSegmentCaseByHand) {
+  PointMassSystem system(point_mass::open_field());
+  const Problem problem = system.problem();
+  ControlPath path;
+  path.state_dimension = 4;
+  path.control_dimension = 2;
+  path.step_size = 0.1;
+  path.states = problem.start;
+  std::vector<Real> x = problem.start, next(4);
+  for (Real f : {1.0, -1.0}) {
+    const std::vector<Real> u{f, 0.0};
+    ASSERT_EQ(system.propagator().propagate_while_valid(x, u, 5, next), 5);
+    path.states.insert(path.states.end(), next.begin(), next.end());
+    path.controls.insert(path.controls.end(), u.begin(), u.end());
+    path.steps.push_back(5);
+    x = next;
+  }
+  const Trajectory t = record(problem, path);
+  // Segment 1: accelerate from rest for 0.5 s: eps1 = 0.5 * 0.25 = 0.125, v = 0.5.
+  // Segment 2: decelerate from 0.5 to 0 in 0.5 s: eps2 = 0.5 * 0.5 - 0.125 = 0.125.
+  EXPECT_NEAR(action(t), 1.0 * 0.5 * 0.125 + 1.0 * 0.5 * 0.125, 1e-12);
+  // Power: (+1)(+0.125)/0.5 + (-1)(+0.125)/0.5 = 0.
+  EXPECT_NEAR(power(t), 0.0, 1e-12);
+  EXPECT_EQ(summarize(t).segments, 2);
+  // The one force switch (delta a = 2 m/s^2, at a sample) is the only jerk. Past the switch
+  // p_k = q(k) + (delta a dt^2 / 2) (k - s)^2 with q quadratic, so the third difference is
+  // nonzero in exactly two windows, each giving jerk delta a / (2 dt):
+  // S = 2 (delta a / (2 dt))^2 dt = delta a^2 / (2 dt).
+  const Real delta_a = 2.0, dt = 0.1;
+  const Real expected = delta_a * delta_a / (2 * dt);
+  EXPECT_NEAR(smoothness(t), expected, 1e-6);
+}
+
+TEST(Summary, DescribesASmallSample) {
+  const Statistics s = describe({3, 1, 2, 5, 4, std::nan("")});
+  EXPECT_EQ(s.n, 5);
+  EXPECT_DOUBLE_EQ(s.mean, 3.0);
+  EXPECT_DOUBLE_EQ(s.median, 3.0);
+  EXPECT_NEAR(s.stddev, std::sqrt(2.5), 1e-12);
+  const Real half = 2.776 * std::sqrt(2.5) / std::sqrt(5.0);
+  EXPECT_NEAR(s.mean_ci.low, 3.0 - half, 1e-9);
+  EXPECT_EQ(s.median_ci.low, 1.0);  // n = 5: the whole range
+  EXPECT_EQ(s.median_ci.high, 5.0);
+}
+
+TEST(Summary, MedianIntervalFromOrderStatistics) {
+  std::vector<Real> v;
+  for (int i = 1; i <= 10; ++i) v.push_back(i);
+  const Statistics s = describe(v);
+  // n = 10: k = 1 (P(X <= 1) = 11/1024 < 2.5 %, P(X <= 2) = 56/1024 > 2.5 %): [x_2, x_9].
+  EXPECT_EQ(s.median_ci.low, 2.0);
+  EXPECT_EQ(s.median_ci.high, 9.0);
+}
+
+TEST(Summary, WilsonIntervalForSuccessRate) {
+  const Rate r = success_rate(10, 10);
+  EXPECT_EQ(r.rate, 1.0);
+  EXPECT_NEAR(r.ci.low, 0.7225, 1e-3);
+  EXPECT_EQ(r.ci.high, 1.0);
+  EXPECT_EQ(success_rate(0, 0).rate, 0.0);
+}
+
+TEST(MannWhitney, ExactPValueForSeparatedSamples) {
+  // Completely separated samples of 5 and 5: U = 0, p = 2 / C(10, 5) = 2 / 252.
+  const UTest t = mann_whitney_u({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10});
+  EXPECT_TRUE(t.exact);
+  EXPECT_EQ(t.u, 0.0);
+  EXPECT_NEAR(t.p_value, 2.0 / 252.0, 1e-12);
+}
+
+TEST(MannWhitney, IdenticalSamplesGiveNoEvidence) {
+  const UTest t = mann_whitney_u({1, 1, 1}, {1, 1, 1});
+  EXPECT_FALSE(t.exact);
+  EXPECT_EQ(t.p_value, 1.0);
+  EXPECT_EQ(mann_whitney_u({}, {1.0}).p_value, 1.0);
+}
+
+TEST(MannWhitney, NormalApproximationWithTies) {
+  std::vector<Real> a, b;
+  for (int i = 0; i < 30; ++i) {
+    a.push_back(i % 7);
+    b.push_back(i % 7 + 3);
+  }
+  const UTest t = mann_whitney_u(a, b);
+  EXPECT_FALSE(t.exact);
+  EXPECT_LT(t.p_value, 1e-4);
+}
+
+}  // namespace
+}  // namespace physplan::metrics
