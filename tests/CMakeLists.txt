@@ -21,3 +21,7 @@ if(TARGET physplan_physics)
   add_subdirectory(physics)
 endif()
 # end physics ------------------------------------------------------------------------------
+
+if(TARGET physplan_knowledge)
+  add_subdirectory(knowledge)
+endif()

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The rule set: the rules of one scene, plugged into the push propagator's per-step hook. After
+// each propagation step that passed physics' own checks, the rules are asked in order; the first
+// that fails rejects the step, propagation ends there and the valid prefix is kept. Each rule
+// counts the steps it rejected, and explain() says why a given step would be rejected.
+//
+//   physics::PushSystem system(scene);
+//   knowledge::AbstractKnowledge k = knowledge::derive_abstract_knowledge(system);
+//   knowledge::RuleSet rules = knowledge::RuleSet::paper_rules(k);
+//   system.set_validator(&rules);   // rules must outlive the planning
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "physplan/knowledge/rules.hpp"
+#include "physplan/physics/push_system.hpp"
+
+namespace physplan::knowledge {
+
+struct RuleCount {
+  std::string name;
+  std::int64_t rejected = 0;
+};
+
+struct RuleExplanation {
+  std::string rule;
+  Verdict verdict;
+};
+
+class RuleSet final : public physics::StepValidator {
+ public:
+  explicit RuleSet(const AbstractKnowledge& knowledge);
+  // The paper's four rules, in the order listed in rules.hpp.
+  static RuleSet paper_rules(const AbstractKnowledge& knowledge, RuleTolerances tolerances = {});
+
+  void add(std::unique_ptr<Rule> rule);
+  std::size_t size() const { return rules_.size(); }
+  const Rule& rule(std::size_t i) const { return *rules_[i]; }
+
+  // physics::StepValidator
+  bool is_step_valid(StateView before, StateView after,
+                     std::span<const physics::Contact> contacts) override;
+  bool is_state_valid(StateView x, std::span<const physics::Contact> contacts) override;
+
+  // Every rule's verdict on a step (all rules, not only the first failing), without counting.
+  std::vector<RuleExplanation> explain(StateView before, StateView after,
+                                       std::span<const physics::Contact> contacts) const;
+  // The last rejection: which rule, and why.
+  const RuleExplanation& last_rejection() const { return last_rejection_; }
+
+  std::int64_t steps_checked() const { return steps_checked_; }
+  std::vector<RuleCount> counts() const;
+  void reset_counts();
+  // "axis-only rejected 31.0 % of 1200 steps; no-fixed-contact 0.0 %; ..."
+  std::string report() const;
+
+ private:
+  const AbstractKnowledge& knowledge_;
+  std::vector<std::unique_ptr<Rule>> rules_;
+  std::vector<std::int64_t> rejected_;
+  std::int64_t steps_checked_ = 0;
+  RuleExplanation last_rejection_;
+  InstantiatedKnowledge now_;
+};
+
+}  // namespace physplan::knowledge

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Rules: the manipulation constraints, each a small class with a name, a one-line description
+// and a check that says "ok" or why not. The paper's rules:
+//   1. no-fixed-contact  the robot must not touch a fixed body;
+//   2. axis-only         the robot may touch a constrained body only on the faces normal to its
+//                        allowed axis, and the body may move only along that axis (off-axis
+//                        drift and yaw within tolerances);
+//   3. in-bounds         every body stays within the state bounds;
+//   4. free-push         free bodies may be pushed from anywhere (never rejects; it states the
+//                        category's meaning so that explanations list it).
+// A rule of your own is a few lines: see make_rule() and the rules tutorial.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "physplan/knowledge/instantiated_knowledge.hpp"
+
+namespace physplan::knowledge {
+
+struct Verdict {
+  bool ok = true;
+  std::string reason;  // empty when ok
+  static Verdict pass() { return {}; }
+  static Verdict fail(std::string why) { return {false, std::move(why)}; }
+};
+
+class Rule {
+ public:
+  virtual ~Rule() = default;
+  virtual std::string name() const = 0;
+  virtual std::string description() const = 0;
+  virtual Verdict check(const InstantiatedKnowledge& now) const = 0;
+};
+
+// Tolerances of the paper's rules (lengths in the scene's unit).
+struct RuleTolerances {
+  double face_angle_deg = 25.0;  // contact normal vs allowed axis, on a constrained body
+  double max_drift = 3.0;        // off-axis offset of a constrained body from its start line
+  double max_yaw_deg = 10.0;     // yaw of a constrained body away from its start
+  void validate() const;         // throws std::invalid_argument naming the field
+};
+
+std::unique_ptr<Rule> no_fixed_contact_rule();
+std::unique_ptr<Rule> axis_only_rule(RuleTolerances tolerances = {});
+std::unique_ptr<Rule> in_bounds_rule();
+std::unique_ptr<Rule> free_push_rule();
+
+// A rule from a name, a description and a function: the few lines a student writes.
+std::unique_ptr<Rule> make_rule(std::string name, std::string description,
+                                std::function<Verdict(const InstantiatedKnowledge&)> check);
+
+}  // namespace physplan::knowledge

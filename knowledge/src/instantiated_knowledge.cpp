@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "physplan/knowledge/instantiated_knowledge.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace physplan::knowledge {
+
+namespace {
+double wrap_angle(double a) {
+  while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+  while (a < -std::numbers::pi) a += 2 * std::numbers::pi;
+  return a;
+}
+}  // namespace
+
+InstantiatedKnowledge::InstantiatedKnowledge(const AbstractKnowledge& abstract)
+    : abstract_(abstract), motion_(abstract.bodies.size()) {
+  touches_.reserve(64);
+}
+
+BodyMotion InstantiatedKnowledge::motion_of(StateView before, StateView after, int offset) const {
+  using physics::kPos;
+  using physics::kQuat;
+  const auto o = static_cast<std::size_t>(offset);
+  BodyMotion m;
+  m.position = {after[o + kPos], after[o + kPos + 1]};
+  m.z = after[o + kPos + 2];
+  m.yaw = yaw_of(after[o + kQuat], after[o + kQuat + 1], after[o + kQuat + 2], after[o + kQuat + 3]);
+  if (!before.empty()) {
+    m.displacement = m.position - Eigen::Vector2d(before[o + kPos], before[o + kPos + 1]);
+    const double yaw_before = yaw_of(before[o + kQuat], before[o + kQuat + 1], before[o + kQuat + 2],
+                                     before[o + kQuat + 3]);
+    m.yaw_change = wrap_angle(m.yaw - yaw_before);
+  }
+  return m;
+}
+
+void InstantiatedKnowledge::update(StateView before, StateView after,
+                                   std::span<const physics::Contact> contacts) {
+  after_ = after;
+  robot_ = motion_of(before, after, abstract_.robot_state_offset);
+  for (const BodyKnowledge& b : abstract_.bodies) {
+    BodyMotion& m = motion_[static_cast<std::size_t>(b.body)];
+    if (b.state_offset >= 0) {
+      m = motion_of(before, after, b.state_offset);
+    } else {
+      m.position = b.initial_position;
+      m.yaw = b.initial_yaw;
+    }
+  }
+  touches_.clear();
+  for (const physics::Contact& c : contacts) {
+    Touch t;
+    t.a = c.a;
+    t.b = c.b;
+    t.point = c.position;
+    t.depth = c.depth;
+    // The normal in b's frame: the horizontal part of the (unit, 3-D) world normal turned by
+    // -yaw of b. It is not renormalised, so a mostly vertical contact has a short normal here
+    // and never passes for a push on a side face.
+    double yaw_b = 0.0;
+    if (c.b >= 0) yaw_b = motion_[static_cast<std::size_t>(c.b)].yaw;
+    const double cs = std::cos(-yaw_b), sn = std::sin(-yaw_b);
+    t.normal_in_b = {cs * c.normal.x() - sn * c.normal.y(), sn * c.normal.x() + cs * c.normal.y()};
+    touches_.push_back(t);
+  }
+}
+
+}  // namespace physplan::knowledge
