@@ -20,6 +20,7 @@
 #include "physplan/control_path.hpp"
 #include "physplan/problem.hpp"
 #include "physplan/rng.hpp"
+#include "physplan/tree.hpp"
 
 namespace physplan {
 
@@ -75,6 +76,9 @@ class Planner {
   PlannerResult result() const;
   // Forgets everything grown so far and reseeds the generator: the next solve() starts afresh.
   void clear();
+
+  // The tree the planner grew, for pictures (null if it keeps no physplan::Tree).
+  virtual const Tree* exploration_tree() const { return nullptr; }
 
   const Problem& problem() const { return problem_; }
   const Counters& counters() const { return counters_; }

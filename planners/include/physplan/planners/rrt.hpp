@@ -48,6 +48,7 @@ class Rrt final : public Planner {
 
   const RrtSettings& settings() const { return settings_; }
   const Tree& tree() const { return tree_; }
+  const Tree* exploration_tree() const override { return &tree_; }
 
  protected:
   void setup() override;

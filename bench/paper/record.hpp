@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What physplan-bench records: the configuration of a benchmark, and one record per run. A run
+// is identified by (scene, planner, run index); its seed is derived from the base seed and that
+// identity, so a run gives the same result whichever worker, shard or resumed session runs it.
+// Records are stored one JSON object per line (results.jsonl), appended as each run finishes.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace physplan::bench {
+
+struct SceneRef {
+  std::string name;  // "paper_a", or the file's stem
+  std::string file;  // the YAML file (absolute or relative to where the benchmark started)
+};
+
+struct Config {
+  std::vector<SceneRef> scenes;
+  std::vector<std::string> planners;
+  int runs = 10;
+  double time_limit = 30.0;      // seconds per run
+  std::uint64_t seed = 1;        // the base seed
+  bool rules = true;             // plan with the knowledge module's rules
+  int workers = 2;
+  int shard_index = 1, shard_count = 1;  // --shard K/N
+  std::string out_dir = "results";
+  std::string version;           // physplan's version
+};
+
+struct RunRecord {
+  // Identity.
+  std::string scene, planner;
+  int run = 0;
+  std::uint64_t seed = 0;
+  // Outcome of planning.
+  std::string status;            // physplan::to_string(Status): exact, approximate, none, ...
+  double time = 0.0;             // planning time [s]
+  double goal_distance = 0.0;
+  std::int64_t iterations = 0, propagations = 0, valid_steps = 0, invalid_steps = 0;
+  std::int64_t tree_size = 0;
+  double propagate_seconds = 0.0, other_seconds = 0.0;
+  // The check: the controls replayed from the start (chained), under the paper's rules.
+  bool replay_reaches_goal = false;  // under the validator the planner used
+  bool rules_respected = false;      // no paper rule broken along the replay
+  std::string broken_rule;           // the first rule broken, if any
+  double replay_error = 0.0;         // max |replayed - stored| state difference
+  bool success = false;              // exact, reaches the goal, every rule respected
+  // Metrics on the re-simulated trajectory (present when the path is non-empty).
+  std::optional<double> action, power, smoothness, duration, path_length;
+  int segments = 0;
+  // Explanations: steps rejected per rule, and physics' own stops, while planning.
+  std::map<std::string, std::int64_t> rule_rejections;
+  std::map<std::string, std::int64_t> physics_stops;
+  std::int64_t steps_checked = 0;
+  // The solution, so that pictures and animations can re-simulate it.
+  std::vector<double> controls;  // segments * 2 (fx, fy)
+  std::vector<int> steps;        // segments
+  double wall_seconds = 0.0;     // the whole run: planning, replay, metrics
+};
+
+nlohmann::json to_json(const Config& c);
+Config config_from_json(const nlohmann::json& j);
+nlohmann::json to_json(const RunRecord& r);
+RunRecord record_from_json(const nlohmann::json& j);
+
+// A run's key, for resume and merge: "scene/planner/run".
+std::string run_key(const std::string& scene, const std::string& planner, int run);
+inline std::string run_key(const RunRecord& r) { return run_key(r.scene, r.planner, r.run); }
+
+// The seed of one run: a hash of the base seed and the run's identity (SplitMix64 over FNV-1a).
+std::uint64_t run_seed(std::uint64_t base, const std::string& scene, const std::string& planner,
+                       int run);
+
+// Reads results.jsonl; a malformed line is an error naming the file and line. A truncated last
+// line (a run being written when the process died) is skipped with a warning on stderr.
+std::vector<RunRecord> read_records(const std::string& path);
+
+}  // namespace physplan::bench
