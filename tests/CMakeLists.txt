@@ -15,6 +15,7 @@ endfunction()
 add_subdirectory(lib)
 add_subdirectory(planners)
 add_subdirectory(metrics)
+add_subdirectory(install)
 
 # physics (owned by physics engineer) ------------------------------------------------------
 if(TARGET physplan_physics)

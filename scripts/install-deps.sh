@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Installs what physplan needs to build, test, check and benchmark on Debian 12 (bookworm).
+# Idempotent: asks dpkg which packages are missing and runs apt-get only for those, so a second
+# run on a ready machine changes nothing and needs no network. Never asks a question.
+#   bash scripts/install-deps.sh
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git python3   # toolchain (CMakePresets.json uses Ninja)
+  libeigen3-dev libode-dev libfcl-dev libccd-dev libyaml-cpp-dev  # physics/
+  libgtest-dev libgmock-dev                                  # tests/
+  libbenchmark-dev libbenchmark-tools                        # bench/ (compare.py)
+  libcli11-dev nlohmann-json3-dev libfmt-dev                 # tools and tutorials
+  clang-format clang-tidy                                    # scripts/check-format.sh, run-clang-tidy.sh
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status="$(dpkg-query -W -f='${db:Status-Status}' "$package" 2>/dev/null || true)"
+  if [[ "$status" != "installed" ]]; then
+    missing+=("$package")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+as_root=()
+if [[ "$(id -u)" -ne 0 ]]; then
+  if command -v sudo >/dev/null 2>&1; then
+    as_root=(sudo -n)   # -n: fail rather than wait for a password nobody will type
+  else
+    echo "install-deps: not root and no sudo; install these yourself: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+echo "install-deps: installing ${#missing[@]} missing packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+  "${missing[@]}" </dev/null
+echo "install-deps: done"
