@@ -43,7 +43,7 @@ KdTreeNearest::KdTreeNearest(int dimension) : dim_(dimension) {
   check(dimension >= 1 && dimension <= 255, "KdTreeNearest: dimension " +
                                                 std::to_string(dimension) +
                                                 " is outside 1..255");
-  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize * dim_));
+  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize) * static_cast<std::size_t>(dim_));
   buffer_ids_.reserve(kBufferSize);
 }
 
@@ -67,7 +67,7 @@ void KdTreeNearest::add(StateView key, Index id) {
   build(levels_[j], keys, ids);
   buffer_keys_.clear();
   buffer_ids_.clear();
-  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize * dim_));
+  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize) * static_cast<std::size_t>(dim_));
   buffer_ids_.reserve(kBufferSize);
 }
 

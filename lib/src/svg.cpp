@@ -16,10 +16,9 @@ std::string num(Real v) {
 }  // namespace
 
 Svg::Svg(Real x_min, Real y_min, Real x_max, Real y_max, int width_px)
-    : x_min_(x_min), y_min_(y_min), x_max_(x_max), y_max_(y_max), width_px_(width_px) {
+    : x_min_(x_min), y_max_(y_max), scale_(width_px / (x_max - x_min)), width_px_(width_px) {
   check(x_max > x_min && y_max > y_min, "Svg: expected a non-empty world box");
   check(width_px > 0, "Svg: expected a positive width in pixels");
-  scale_ = width_px / (x_max - x_min);
   height_px_ = static_cast<int>(std::lround((y_max - y_min) * scale_));
 }
 

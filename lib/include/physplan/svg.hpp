@@ -36,7 +36,7 @@ class Svg {
   void save(const std::string& path) const;
 
  private:
-  Real x_min_, y_min_, x_max_, y_max_, scale_;
+  Real x_min_, y_max_, scale_;  // the top-left corner of the world box, and pixels per unit
   int width_px_, height_px_;
   std::string body_;
 };

@@ -131,14 +131,14 @@ StateSpace make_state_space(const Scene& s) {
                                          {s.x_max, s.y_max, s.max_speed, s.max_speed}),
                     {"x", "y", "vx", "vy"});
 }
-const Scene& validated(const Scene& s) {
+Scene validated(Scene s) {
   s.validate();
   return s;
 }
 }  // namespace
 
 PointMassSystem::PointMassSystem(Scene scene)
-    : scene_(std::move(validated(scene))),
+    : scene_(validated(std::move(scene))),
       state_space_(make_state_space(scene_)),
       control_space_({-scene_.max_force, -scene_.max_force}, {scene_.max_force, scene_.max_force}),
       propagator_(scene_),
