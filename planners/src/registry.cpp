@@ -4,9 +4,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
+#include "physplan/planners/est.hpp"
+#include "physplan/planners/kpiece.hpp"
 #include "physplan/planners/rrt.hpp"
+#include "physplan/planners/syclop/syclop.hpp"
 
 namespace physplan {
 
@@ -90,9 +94,76 @@ std::unique_ptr<Planner> make_rrt(const Problem& problem, Parameters& p) {
 }
 
 // -- EST and KPIECE (planner engineers: add make_est, make_kpiece here) --
+// An int setting, clamped to int's range so that validate() rejects a huge value by name.
+int int_setting(Parameters& p, const std::string& key, int fallback) {
+  const std::int64_t v = p.get_int(key, fallback);
+  return static_cast<int>(std::clamp<std::int64_t>(v, std::numeric_limits<int>::min(),
+                                                   std::numeric_limits<int>::max()));
+}
+
+std::unique_ptr<Planner> make_est(const Problem& problem, Parameters& p) {
+  EstSettings s;
+  s.goal_bias = p.get_real("goal_bias", s.goal_bias);
+  s.goal_control_samples = int_setting(p, "goal_control_samples", s.goal_control_samples);
+  s.cells_per_axis = int_setting(p, "cells_per_axis", s.cells_per_axis);
+  s.seed = p.get_seed("seed", s.seed);
+  p.reject_unknown();
+  return std::make_unique<Est>(problem, s);
+}
+
+std::unique_ptr<Planner> make_kpiece(const Problem& problem, Parameters& p) {
+  KpieceSettings s;
+  s.goal_bias = p.get_real("goal_bias", s.goal_bias);
+  s.border_fraction = p.get_real("border_fraction", s.border_fraction);
+  s.good_score_factor = p.get_real("good_score_factor", s.good_score_factor);
+  s.bad_score_factor = p.get_real("bad_score_factor", s.bad_score_factor);
+  s.max_close_samples = int_setting(p, "max_close_samples", s.max_close_samples);
+  s.covered_keep_probability = p.get_real("covered_keep_probability", s.covered_keep_probability);
+  s.cells_per_axis = int_setting(p, "cells_per_axis", s.cells_per_axis);
+  s.seed = p.get_seed("seed", s.seed);
+  p.reject_unknown();
+  return std::make_unique<Kpiece>(problem, s);
+}
 // -- end EST and KPIECE --
 
 // -- SyCLoP (planner engineers: add make_syclop_rrt, make_syclop_est here) --
+// An int setting; values beyond int's range are left for validate() to reject by name.
+int syclop_int_setting(Parameters& p, const std::string& key, int fallback) {
+  const std::int64_t v = p.get_int(key, fallback);
+  constexpr std::int64_t kLow = std::numeric_limits<int>::min();
+  constexpr std::int64_t kHigh = std::numeric_limits<int>::max();
+  return static_cast<int>(std::clamp(v, kLow, kHigh));
+}
+
+std::unique_ptr<Planner> make_syclop(const Problem& problem, Parameters& p,
+                                     syclop::LowLevelKind low_level) {
+  SyclopSettings s;
+  s.goal_bias = p.get_real("goal_bias", s.goal_bias);
+  s.decomposition.grid_columns = syclop_int_setting(p, "grid_columns", s.decomposition.grid_columns);
+  s.decomposition.grid_rows = syclop_int_setting(p, "grid_rows", s.decomposition.grid_rows);
+  s.decomposition.coverage_cells = syclop_int_setting(p, "coverage_cells", s.decomposition.coverage_cells);
+  s.decomposition.free_volume_samples =
+      syclop_int_setting(p, "free_volume_samples", s.decomposition.free_volume_samples);
+  s.prob_shortest_path = p.get_real("prob_shortest_path", s.prob_shortest_path);
+  s.prob_keep_adding_available =
+      p.get_real("prob_keep_adding_available", s.prob_keep_adding_available);
+  s.num_region_expansions = syclop_int_setting(p, "num_region_expansions", s.num_region_expansions);
+  s.num_tree_expansions = syclop_int_setting(p, "num_tree_expansions", s.num_tree_expansions);
+  s.prob_abandon_lead_early = p.get_real("prob_abandon_lead_early", s.prob_abandon_lead_early);
+  if (low_level == syclop::LowLevelKind::kRrt)
+    s.nearest = parse_nearest(p.get_string("nearest", "kdtree"));
+  s.seed = p.get_seed("seed", s.seed);
+  p.reject_unknown();
+  return std::make_unique<Syclop>(problem, low_level, s);
+}
+
+std::unique_ptr<Planner> make_syclop_rrt(const Problem& problem, Parameters& p) {
+  return make_syclop(problem, p, syclop::LowLevelKind::kRrt);
+}
+
+std::unique_ptr<Planner> make_syclop_est(const Problem& problem, Parameters& p) {
+  return make_syclop(problem, p, syclop::LowLevelKind::kEst);
+}
 // -- end SyCLoP --
 
 struct Registry {
@@ -101,7 +172,14 @@ struct Registry {
   Registry() {
     entries.push_back({"rrt", "kinodynamic RRT (LaValle and Kuffner 2001)", make_rrt});
     // -- EST and KPIECE entries --
+    entries.push_back({"est", "expansive-spaces tree (Hsu, Latombe, Motwani 1997)", make_est});
+    entries.push_back(
+        {"kpiece", "KPIECE (Sucan and Kavraki 2012), as OMPL's KPIECE1", make_kpiece});
     // -- SyCLoP entries --
+    entries.push_back({"syclop-rrt", "SyCLoP with an RRT low level (Plaku, Kavraki and Vardi 2010)",
+                       make_syclop_rrt});
+    entries.push_back({"syclop-est", "SyCLoP with an EST low level (Plaku, Kavraki and Vardi 2010)",
+                       make_syclop_est});
   }
 };
 
