@@ -5,3 +5,28 @@ find_package(CLI11 REQUIRED)
 add_executable(physplan-demo demo/main.cpp)
 target_link_libraries(physplan-demo PRIVATE physplan::planners CLI11::CLI11)
 physplan_set_warnings(physplan-demo)
+
+# physics (owned by physics engineer) ------------------------------------------------------
+# physplan-scene (bench/tools). bm_physics.cpp joins physplan-micro (bench/micro/CMakeLists.txt).
+if(TARGET physplan_physics)
+  add_subdirectory(tools)
+endif()
+# end physics ------------------------------------------------------------------------------
+
+# The paper benchmark (bench/paper): needs every module.
+if(TARGET physplan_knowledge AND TARGET physplan_metrics AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/paper/report.cpp)
+  add_subdirectory(paper)
+endif()
+
+# The micro-benchmarks (bench/micro) and the `bench` target that runs them.
+if(PHYSPLAN_BUILD_BENCH)
+  add_subdirectory(micro)
+endif()
+
+# physplan-bench library (report engineer: temporary) --------------------------------------
+# physplan_bench_lib itself is defined in paper/CMakeLists.txt; this only adds its tests
+# (tests/bench). The lead moves it into tests/CMakeLists.txt as `add_subdirectory(bench)`.
+if(TARGET physplan_bench_lib AND PHYSPLAN_BUILD_TESTS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/bench ${PROJECT_BINARY_DIR}/tests/bench)
+endif()
+# end physplan-bench library (report engineer) ---------------------------------------------

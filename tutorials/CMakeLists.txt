@@ -186,3 +186,11 @@ if(TARGET physplan_physics)
                [[wrote 04_push_world\.svg]])
 endif()
 # -- end 04_push_world --
+
+# -- 08_contacts, 09_rules, 10_metrics (tutorials engineer: contacts, rules, metrics) --
+if(TARGET physplan_physics)
+  find_package(fcl REQUIRED)  # 08 calls FCL once itself, to compare with the contact layer
+  physplan_add_tutorial(08_contacts LIBS physplan::physics fcl
+    CHECKPOINT [[wrote 08_contacts\.svg]])
+endif()
+# -- end 08_contacts, 09_rules, 10_metrics --

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Contacts: the one collision layer of the push world. Given the poses of the movable bodies
+// (robot first), it lists every contact between the robot, the movable bodies, the fixed
+// geometry and the floor: point, normal, depth. The world turns the list into ODE contact joints
+// for the next step, and the propagator hands the same list to the validity rules.
+//
+// Who finds what:
+//   - FCL finds contacts between shapes (sphere, box, convex prism/polygon), after a cheap
+//     bounding-box test per pair. Fixed bodies are FCL objects with a constant pose.
+//   - The floor (z = 0) is handled here, not by FCL: FCL's box-halfspace test returns a single
+//     point, and a cube resting on one point tips and spins. Instead every corner of a box or
+//     prism below kFloorMargin is a contact, so a cube resting flat has its 4 bottom corners in
+//     contact and slides without tipping; a sphere touches at its lowest point.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "physplan/physics/scene.hpp"
+
+namespace physplan::physics {
+
+// Who takes part in a contact: a scene body index (0, 1, ...), the robot, or the floor.
+inline constexpr int kRobotId = -1;
+inline constexpr int kFloorId = -2;
+
+// A floor contact is made for every corner closer to the floor than this (in length units).
+// It lets a resting body keep its support contacts from one step to the next (the contact's depth
+// is then 0: ODE stops the body sinking without pushing it up), instead of alternately falling
+// and bouncing; it is much less than gravity's drop in one 0.07 s step (9.8 * 0.07^2 = 0.048).
+inline constexpr double kFloorMargin = 1e-3;
+
+struct Contact {
+  int a = kRobotId;          // never the floor
+  int b = kFloorId;          // a body index, or kFloorId; for two bodies a < b, the robot first
+  Eigen::Vector3d position;  // world frame
+  Eigen::Vector3d normal;    // unit, pointing from a towards b (FCL's convention)
+  double depth = 0.0;        // penetration, >= 0
+
+  bool involves(int who) const { return a == who || b == who; }
+};
+
+// The pose of a movable body: where its centre is and how it is turned.
+struct BodyPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+};
+
+class ContactGenerator {
+ public:
+  // Movable participants, in the order of poses given to collide(): slot 0 is the robot, slot
+  // i > 0 is scene body movable_bodies()[i - 1].
+  explicit ContactGenerator(const Scene& scene);
+  ~ContactGenerator();
+  ContactGenerator(const ContactGenerator&) = delete;
+  ContactGenerator& operator=(const ContactGenerator&) = delete;
+
+  const std::vector<int>& movable_bodies() const { return movable_; }
+  int slot_count() const { return static_cast<int>(movable_.size()) + 1; }
+  // The participant id of a slot: kRobotId for slot 0, else the scene body index.
+  int id_of_slot(int slot) const { return slot == 0 ? kRobotId : movable_[slot - 1]; }
+
+  // Replaces `out` with every contact at the given poses (one per slot), in a fixed order: for
+  // each slot (the robot first) its contacts with the fixed bodies, then with the later slots;
+  // then every slot's floor contacts. The order is part of the determinism: ODE's result depends
+  // on the order of its contact joints.
+  void collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const;
+
+ private:
+  struct Impl;  // the FCL objects, hidden so that FCL stays a private dependency
+  std::unique_ptr<Impl> impl_;
+  std::vector<int> movable_;
+};
+
+}  // namespace physplan::physics

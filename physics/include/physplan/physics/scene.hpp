@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The scene model: everything a push world is made of (world parameters, the robot sphere, the
+// goal disc, the bodies with their category, the state bounds, the planning defaults), and its
+// YAML loader. bench/scenes/README.md documents the file format and its units.
+//
+// A scene file is written by hand by students, so the loader is strict: an unknown key, a wrong
+// type, a missing field, a non-positive mass or size, an unknown shape or category, a
+// constrained body without its axis, a duplicate name, a body outside the state bounds, or the
+// start or goal inside a body throws SceneError, whose message reads
+//   "bench/scenes/paper_a.yaml:42: bodies[3].mass: expected a number > 0, got -0.5"
+// Nothing is ever silently defaulted because of a typo.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace physplan::physics {
+
+// A bad scene: the message names the file, the line, the field and what was expected.
+class SceneError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+enum class Shape { kBox, kTriangularPrism, kConvexPolygon, kSphere };
+enum class Category { kFixed, kFree, kConstrained };
+enum class Axis { kX, kY };
+enum class AxisFrame { kWorld, kBody };  // the frame the allowed axis of a constrained body is in
+enum class Solver { kStep, kQuickStep };  // dWorldStep (exact, deterministic) or dWorldQuickStep
+
+const char* to_string(Shape shape);
+const char* to_string(Category category);
+const char* to_string(Axis axis);
+const char* to_string(AxisFrame frame);
+
+// Coulomb friction coefficient between two materials (order does not matter).
+struct FrictionPair {
+  std::string a, b;
+  double mu = 0.0;
+};
+
+struct WorldSpec {
+  Eigen::Vector3d gravity{0.0, 0.0, -9.8};
+  double ode_step = 0.07;        // s, the ODE integration step
+  Solver solver = Solver::kStep;
+  int solver_iterations = 20;    // used by dWorldQuickStep only
+  double erp = 0.8;              // world error reduction parameter (joints)
+  double cfm = 1e-5;             // world constraint force mixing
+  double contact_erp = 0.8;      // soft ERP of contact joints
+  double contact_cfm = 1e-6;     // soft CFM of contact joints (small = stiff)
+  int max_contacts_per_pair = 4;
+  bool sleep_resting_bodies = true;  // bodies at rest sit a step out (see World::step)
+  double default_mu = 0.15;      // Coulomb mu for pairs the table does not name
+  std::vector<FrictionPair> friction;
+};
+
+struct RobotSpec {
+  double radius = 10.0;
+  double mass = 1.0;
+  Eigen::Vector2d start{0.0, 0.0};
+  std::string material = "robot";
+};
+
+struct GoalSpec {
+  Eigen::Vector2d position{0.0, 0.0};
+  double radius = 10.0;
+};
+
+struct BodySpec {
+  std::string name;
+  Shape shape = Shape::kBox;
+  // Box: size = (x, y, z) edge lengths. Sphere: size = (2r, 2r, 2r). Prism and polygon: the
+  // polygon's bounding box in the body frame and the height; their outline is `polygon`.
+  Eigen::Vector3d size{0.0, 0.0, 0.0};
+  double radius = 0.0;  // sphere radius, or triangular prism circumradius
+  double height = 0.0;  // extrusion height of prism / polygon (box: size.z, sphere: 2r)
+  // The outline in the body frame, counter-clockwise, centred on its centroid (prism, polygon;
+  // for a box the 4 corners). Empty for a sphere.
+  std::vector<Eigen::Vector2d> polygon;
+  double x = 0.0, y = 0.0, yaw_deg = 0.0;  // pose of the centre (the centre of mass)
+  double mass = 0.0;                       // kg, movable bodies only (0 for fixed)
+  Category category = Category::kFixed;
+  Axis axis = Axis::kX;                    // constrained bodies only
+  AxisFrame axis_frame = AxisFrame::kWorld;
+  std::string material;                    // defaults to the category's name
+  int line = 0;                            // where the body starts in its file (1-based)
+
+  bool movable() const { return category != Category::kFixed; }
+  // The centre's height when resting on the floor (z = 0).
+  double rest_z() const { return shape == Shape::kSphere ? radius : 0.5 * height; }
+  // The allowed push direction of a constrained body in the world frame (unit, z = 0).
+  Eigen::Vector2d allowed_axis_world() const;
+};
+
+struct StateBounds {
+  std::array<double, 2> x{-150.0, 150.0};
+  std::array<double, 2> y{-150.0, 150.0};
+  std::array<double, 2> z{-5.0, 40.0};
+  std::array<double, 2> linear_velocity{-20.0, 20.0};   // per axis
+  std::array<double, 2> angular_velocity{-20.0, 20.0};  // per axis
+};
+
+struct PlanningDefaults {
+  std::array<double, 2> control_bounds{-10.0, 10.0};  // N, per axis (fx, fy)
+  double propagation_step = 0.07;                     // s, an integer multiple of ode_step
+  int min_control_steps = 10;
+  int max_control_steps = 50;
+  double goal_bias = 0.05;
+
+  // ODE steps per propagation step (propagation_step / ode_step, checked to be an integer).
+  int ode_steps_per_propagation_step(const WorldSpec& world) const;
+};
+
+struct Scene {
+  std::string source;       // the file it was read from (or the name given to parse_scene)
+  std::string length_unit;  // informative: what one length unit means, e.g. "mm"
+  std::string description;
+  WorldSpec world;
+  RobotSpec robot;
+  GoalSpec goal;
+  std::vector<BodySpec> bodies;
+  StateBounds bounds;
+  PlanningDefaults planning;
+
+  // Index of the body with that name, or -1.
+  int find_body(const std::string& name) const;
+  // Coulomb mu between two materials, from the friction table (default_mu otherwise).
+  double friction(const std::string& a, const std::string& b) const;
+  int count(Category category) const;
+};
+
+// Loads and validates a scene file. Throws SceneError (file:line: field: what was expected).
+Scene load_scene(const std::string& path);
+// The same from text; `source` names it in error messages.
+Scene parse_scene(const std::string& text, const std::string& source);
+// Re-runs the cross-field checks (bounds, overlaps, names) after a program edited a scene.
+void validate_scene(const Scene& scene);
+
+// --- Geometry seen from above, shared by the loader's checks, free_path and the drawings ------
+
+// The body's outline in the world frame (counter-clockwise); empty for a sphere.
+std::vector<Eigen::Vector2d> world_footprint(const BodySpec& body);
+// Signed distance from a point of the floor plane to the body's footprint (negative inside).
+double footprint_distance(const BodySpec& body, const Eigen::Vector2d& p);
+// How far (in x, y) the robot's centre must stay from the body's footprint so that the robot
+// sphere, resting on the floor, does not touch the body: the radius for bodies at least as high
+// as the robot's centre, less for low bodies; 2 sqrt(r R) for a sphere of radius R on the floor.
+double robot_clearance(const BodySpec& body, double robot_radius);
+// Whether the robot resting at `p` would overlap the body.
+bool robot_overlaps(const BodySpec& body, double robot_radius, const Eigen::Vector2d& p);
+
+}  // namespace physplan::physics

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The push world: one ODE world holding the robot and the movable bodies as ODE bodies, the fixed
+// bodies as static FCL geometry (they never move, so they are not ODE bodies at all), and the
+// contacts between them (contacts.hpp). One World per planner: it is not thread-safe, and needs
+// nothing global beyond ODE's one-time initialisation, so worlds in different threads do not
+// affect each other's results.
+//
+// Each World has its own ODE threading implementation: ODE's default one is shared by every
+// world in the process, without locks, so two worlds stepping in two threads would crash.
+//
+// A state is 13 numbers per movable body, the robot first (slot 0), then the movable bodies in
+// scene order:  x y z,  qw qx qy qz,  vx vy vz,  wx wy wz  (position, orientation as a unit
+// quaternion, linear and angular velocity, all in the world frame).
+//
+// Two ODE traps, and what the world does about them:
+//   1. dWorldQuickStep reorders constraints with ODE's process-global random generator, so the
+//      same state and control give different results unless dRandSetSeed is called before every
+//      step, and worlds in parallel threads race on that generator. The world steps with
+//      dWorldStep (the exact Dantzig LCP solver: deterministic, and on these scenes faster
+//      too); a scene may ask for quick_step, and then the generator is reseeded before each
+//      step (deterministic in one thread, NOT safe with several worlds in parallel).
+//   2. dBodySetQuaternion normalises its argument, and normalising a unit quaternion again may
+//      change its last bits, so "read a state, write it back" would not restore the world
+//      exactly. The world keeps every quaternion *canonical*: after each step and each write it
+//      re-sets the quaternion until ODE's normalisation leaves its bits unchanged. Writing a
+//      state the world produced then restores exactly the world that produced it (position,
+//      quaternion, and the rotation matrix ODE derives from it), so propagating 20 steps, or 10
+//      steps and then 10 more from the stored state, gives the same bits.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "physplan/physics/contacts.hpp"
+#include "physplan/physics/scene.hpp"
+#include "physplan/types.hpp"
+
+namespace physplan::physics {
+
+inline constexpr int kBodyStateSize = 13;  // x y z, qw qx qy qz, vx vy vz, wx wy wz
+// Offsets within one body's 13 numbers.
+inline constexpr int kPos = 0, kQuat = 3, kLinVel = 7, kAngVel = 10;
+
+// dInitODE2 once per process (thread-safe) and ODE's per-thread data for the calling thread.
+// Every World calls it; call it yourself before using ODE directly (the tutorial does).
+void ensure_ode_initialised();
+
+class World {
+ public:
+  explicit World(const Scene& scene);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  // Movable participants: slot 0 is the robot, slot i > 0 is scene body movable_bodies()[i - 1].
+  int slot_count() const { return static_cast<int>(bodies_.size()); }
+  const std::vector<int>& movable_bodies() const { return contacts_gen_.movable_bodies(); }
+  int state_dimension() const { return kBodyStateSize * slot_count(); }
+  // ODE steps per propagation step (1 for the paper's scenes).
+  int substeps() const { return substeps_; }
+
+  // The state of the scene file: everything at rest on the floor at its pose, canonical.
+  std::vector<Real> initial_state();
+  // Sets every body's position, orientation, velocities (orientation made canonical; forces
+  // cleared), then finds the contacts at that configuration.
+  void write_state(StateView x);
+  // Reads the full state back.
+  void read_state(MutableStateView x) const;
+  // One ODE step of scene.world.ode_step seconds: the force (fx, fy, 0) on the robot's centre,
+  // one contact joint per contact in contacts(), the solver, canonical quaternions; then the
+  // contacts at the new configuration.
+  //
+  // Resting bodies sit the step out (when scene.world.sleep_resting_bodies): a movable body
+  // (not the robot) slower than 1e-3 units/s and 1e-3 rad/s, upright, touched by nothing but the
+  // floor, stays exactly where it is with zero velocity, and ODE does not solve its floor
+  // contacts. Left to ODE it would creep by less than a micro-unit a step (its contacts are
+  // springs); frozen, it costs nothing, so a step's price is that of the bodies in motion. The
+  // rule reads only the state, so it keeps propagation deterministic and "write the state, step"
+  // a function of the state.
+  void step(Real fx, Real fy);
+  // The contacts at the current configuration (they act during the next step).
+  std::span<const Contact> contacts() const { return contacts_; }
+
+  // Kinetic plus potential energy of every movable body (J in the scene's units).
+  Real energy() const;
+
+  // Steps taken, and steps in which ODE's LCP solver failed ("LCP internal error": it then
+  // zeroes some constraint forces, so the step's physics is wrong). Counted, never printed.
+  long steps() const { return steps_; }
+  long solver_failures() const { return solver_failures_; }
+  // Whether slot's body sat out the last step, at rest (see step()).
+  bool was_resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
+
+  dWorldID ode_world() const { return world_; }
+  dBodyID ode_body(int slot) const { return bodies_[static_cast<std::size_t>(slot)]; }
+
+ private:
+  void collide();
+  bool is_resting(int slot) const;
+  Real friction(int a, int b) const;
+  static void set_canonical_quaternion(dBodyID body, const dReal* q);
+
+  Scene scene_;
+  ContactGenerator contacts_gen_;
+  dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;  // this world's own (see the constructor)
+  dJointGroupID contact_group_ = nullptr;
+  std::vector<dBodyID> bodies_;  // per slot
+  std::vector<dBodyID> body_of_scene_body_;  // per scene body; null for fixed ones
+  std::vector<int> slot_of_scene_body_;      // per scene body; -1 for fixed ones
+  std::vector<char> resting_;                // per slot, during step()
+  long steps_ = 0;
+  long solver_failures_ = 0;
+  int substeps_ = 1;
+  std::vector<Real> mu_;         // Coulomb mu per pair of participants (see friction())
+  std::vector<Contact> contacts_;
+  std::vector<BodyPose> poses_;  // scratch of collide()
+};
+
+}  // namespace physplan::physics

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The push system and its propagator: a scene made into a physplan::Problem. See push_system.hpp.
+#include "physplan/physics/push_system.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace physplan::physics {
+
+namespace {
+
+// Quaternion components of a unit quaternion lie in [-1, 1]; normalisation in floating point may
+// overshoot by an ulp or so, which must not make a state "out of bounds".
+constexpr Real kQuaternionBound = 1.0 + 1e-9;
+constexpr const char* kCoordinateNames[kBodyStateSize] = {
+    "x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"};
+
+std::unique_ptr<StateSpace> make_state_space(const Scene& scene) {
+  const StateBounds& b = scene.bounds;
+  std::vector<Real> low, high;
+  std::vector<std::string> names;
+  std::vector<std::string> bodies = {"robot"};
+  for (const BodySpec& body : scene.bodies)
+    if (body.movable()) bodies.push_back(body.name);
+  for (const std::string& body : bodies) {
+    const std::array<double, 2> ranges[kBodyStateSize] = {
+        b.x, b.y, b.z,
+        {-kQuaternionBound, kQuaternionBound}, {-kQuaternionBound, kQuaternionBound},
+        {-kQuaternionBound, kQuaternionBound}, {-kQuaternionBound, kQuaternionBound},
+        b.linear_velocity, b.linear_velocity, b.linear_velocity,
+        b.angular_velocity, b.angular_velocity, b.angular_velocity};
+    for (int i = 0; i < kBodyStateSize; ++i) {
+      low.push_back(ranges[i][0]);
+      high.push_back(ranges[i][1]);
+      names.push_back(body + "." + kCoordinateNames[i]);
+    }
+  }
+  // The metric: the robot's (x, y), weight 1.
+  CoordinateProjection metric({0, 1}, {1.0, 1.0}, {b.x[0], b.y[0]}, {b.x[1], b.y[1]});
+  return std::make_unique<StateSpace>(std::move(low), std::move(high), std::move(metric),
+                                      std::move(names));
+}
+
+}  // namespace
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::kNone: return "none";
+    case StopReason::kRobotTouchesFixed: return "robot touches a fixed body";
+    case StopReason::kSolverFailed: return "ODE's LCP solver failed";
+    case StopReason::kOutOfBounds: return "out of the state bounds";
+    case StopReason::kRejectedByValidator: return "rejected by the step validator";
+  }
+  return "?";
+}
+
+// --- PushPropagator ---------------------------------------------------------------------------
+
+PushPropagator::PushPropagator(const Scene& scene, const StateSpace& space)
+    : world_(scene), space_(space),
+      step_size_(scene.world.ode_step * world_.substeps()) {
+  check(space_.dimension() == world_.state_dimension(),
+        "PushPropagator: the state space does not match the scene's movable bodies");
+  for (const BodySpec& body : scene.bodies) is_fixed_.push_back(body.movable() ? 0 : 1);
+  before_.resize(static_cast<std::size_t>(world_.state_dimension()));
+  after_.resize(before_.size());
+}
+
+bool PushPropagator::robot_touches_fixed() const {
+  // The robot is always the first participant of its contacts (see contacts.hpp).
+  for (const Contact& c : world_.contacts())
+    if (c.a == kRobotId && c.b >= 0 && is_fixed_[static_cast<std::size_t>(c.b)]) return true;
+  return false;
+}
+
+bool PushPropagator::is_valid(StateView x) {
+  if (!space_.within_bounds(x)) return false;
+  world_.write_state(x);
+  if (robot_touches_fixed()) return false;
+  return validator_ == nullptr || validator_->is_state_valid(x, world_.contacts());
+}
+
+int PushPropagator::propagate_while_valid(StateView from, ControlView u, int steps,
+                                          MutableStateView to, MutableStateView trajectory) {
+  const std::size_t dim = before_.size();
+  const int substeps = world_.substeps();
+  world_.write_state(from);
+  std::copy(from.begin(), from.end(), before_.begin());
+  last_stop_ = StopReason::kNone;
+  int valid = 0;
+  for (int j = 1; j <= steps; ++j) {
+    // Step 1: integrate one propagation step; the robot must not touch fixed geometry, and the
+    // solver must have succeeded.
+    for (int s = 0; s < substeps && last_stop_ == StopReason::kNone; ++s) {
+      const long failures = world_.solver_failures();
+      world_.step(u[0], u[1]);
+      if (world_.solver_failures() != failures) last_stop_ = StopReason::kSolverFailed;
+      else if (robot_touches_fixed()) last_stop_ = StopReason::kRobotTouchesFixed;
+    }
+    // Step 2: the state must be finite and in bounds; Step 3: the validator must accept it.
+    if (last_stop_ == StopReason::kNone) {
+      world_.read_state(after_);
+      if (!space_.within_bounds(after_)) last_stop_ = StopReason::kOutOfBounds;
+      else if (validator_ != nullptr &&
+               !validator_->is_step_valid(before_, after_, world_.contacts()))
+        last_stop_ = StopReason::kRejectedByValidator;
+    }
+    if (last_stop_ != StopReason::kNone) {
+      ++stops_[static_cast<std::size_t>(last_stop_)];
+      break;
+    }
+    valid = j;
+    if (!trajectory.empty())
+      std::copy(after_.begin(), after_.end(), trajectory.begin() + (j - 1) * dim);
+    before_.swap(after_);
+  }
+  std::copy(before_.begin(), before_.end(), to.begin());  // the last valid state
+  return valid;
+}
+
+// --- PushSystem -------------------------------------------------------------------------------
+
+PushSystem::PushSystem(const Scene& scene)
+    : scene_(scene),
+      space_(make_state_space(scene_)),
+      controls_({scene_.planning.control_bounds[0], scene_.planning.control_bounds[0]},
+                {scene_.planning.control_bounds[1], scene_.planning.control_bounds[1]}),
+      goal_({0, 1}, {scene_.goal.position.x(), scene_.goal.position.y()}, scene_.goal.radius,
+            {0, 1}, 2),
+      propagator_(std::make_unique<PushPropagator>(scene_, *space_)) {
+  start_ = world().initial_state();
+}
+
+Problem PushSystem::problem() {
+  Problem p;
+  p.state_space = space_.get();
+  p.control_space = &controls_;
+  p.propagator = propagator_.get();
+  p.goal = &goal_;
+  p.start = start_;
+  p.min_control_steps = scene_.planning.min_control_steps;
+  p.max_control_steps = scene_.planning.max_control_steps;
+  return p;
+}
+
+int PushSystem::state_offset(int body_index) const {
+  const auto& movable = propagator_->world().movable_bodies();
+  const auto it = std::find(movable.begin(), movable.end(), body_index);
+  if (it == movable.end()) return -1;
+  return kBodyStateSize * static_cast<int>(1 + (it - movable.begin()));
+}
+
+}  // namespace physplan::physics

@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The push world: ODE bodies for the robot and the movable bodies, FCL contacts turned into ODE
+// contact joints every step, canonical quaternions. See world.hpp for the design and its traps.
+#include "physplan/physics/world.hpp"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+
+namespace physplan::physics {
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+// get -> set -> get reaches a fixed point of ODE's normalisation in one or two rounds; this bounds
+// the loop if some quaternion ever cycled (it then stays deterministic, only not canonical).
+constexpr int kMaxCanonicalRounds = 8;
+// dWorldQuickStep's random generator is reseeded with this before each step (solver: quick_step).
+constexpr unsigned long kQuickStepSeed = 1;
+
+// A body at rest (see World::step) moves slower than these: in one 0.07 s step it would move
+// less than 0.1 micro-units, far below what friction stops within that step anyway.
+constexpr double kRestLinearSpeed = 1e-3;   // length units / s
+constexpr double kRestAngularSpeed = 1e-3;  // rad / s
+constexpr double kRestTilt = 1e-6;          // |qx|, |qy| of an upright body
+
+// ODE reports a failed LCP solve ("LCP internal error, s <= 0") through its message handler and
+// carries on with some constraint forces zeroed. The handler below counts those failures per
+// thread, so that the world can say that a step went wrong; other messages are printed.
+thread_local long lcp_failures = 0;
+void ode_message_handler(int number, const char* message, va_list args) {
+  if (number == d_ERR_LCP) {
+    ++lcp_failures;
+    return;
+  }
+  std::fprintf(stderr, "ODE message %d: ", number);
+  std::vfprintf(stderr, message, args);
+  std::fputc('\n', stderr);
+}
+
+// ODE's per-thread data, allocated on a thread's first use of a World, freed when it ends.
+struct OdeThreadData {
+  OdeThreadData() { dAllocateODEDataForThread(dAllocateMaskAll); }
+  ~OdeThreadData() { dCleanupODEAllDataForThread(); }
+};
+
+// The mass of a movable body, spread as its shape says, centred at the body's origin.
+dMass body_mass(const BodySpec& body) {
+  dMass m;
+  switch (body.shape) {
+    case Shape::kBox:
+      dMassSetBoxTotal(&m, body.mass, body.size.x(), body.size.y(), body.size.z());
+      break;
+    case Shape::kSphere:
+      dMassSetSphereTotal(&m, body.mass, body.radius);
+      break;
+    case Shape::kTriangularPrism:
+    case Shape::kConvexPolygon: {
+      // An extruded polygon centred on its centroid: area moments by the shoelace formulas.
+      double area = 0.0, ixx = 0.0, iyy = 0.0, ixy = 0.0;  // ∫dA, ∫y²dA, ∫x²dA, ∫xy dA
+      const auto& p = body.polygon;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Eigen::Vector2d& a = p[i];
+        const Eigen::Vector2d& b = p[(i + 1) % p.size()];
+        const double cross = a.x() * b.y() - b.x() * a.y();
+        area += cross / 2.0;
+        ixx += cross * (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) / 12.0;
+        iyy += cross * (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()) / 12.0;
+        ixy += cross * (a.x() * b.y() + 2 * a.x() * a.y() + 2 * b.x() * b.y() + b.x() * a.y()) /
+               24.0;
+      }
+      const double h2 = body.height * body.height / 12.0;
+      const double k = body.mass / area;
+      dMassSetParameters(&m, body.mass, 0, 0, 0, k * ixx + body.mass * h2,
+                         k * iyy + body.mass * h2, k * (ixx + iyy), -k * ixy, 0, 0);
+      break;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+void ensure_ode_initialised() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetMessageHandler(ode_message_handler);
+  });
+  thread_local OdeThreadData thread_data;
+}
+
+World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
+  validate_scene(scene_);
+  ensure_ode_initialised();
+  const WorldSpec& w = scene_.world;
+  substeps_ = scene_.planning.ode_steps_per_propagation_step(w);
+
+  world_ = dWorldCreate();
+  // A threading implementation of its own: without one, every world steps through ODE's one
+  // process-wide default (with no locks), and worlds stepping in parallel threads crash.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
+  dWorldSetGravity(world_, w.gravity.x(), w.gravity.y(), w.gravity.z());
+  dWorldSetERP(world_, w.erp);
+  dWorldSetCFM(world_, w.cfm);
+  dWorldSetQuickStepNumIterations(world_, w.solver_iterations);
+  dWorldSetAutoDisableFlag(world_, 0);   // a sleeping body would be state outside the vector
+  dWorldSetContactSurfaceLayer(world_, 0.0);
+  contact_group_ = dJointGroupCreate(0);
+
+  // Slot 0: the robot. Then the movable bodies in scene order.
+  dBodyID robot = dBodyCreate(world_);
+  dMass m;
+  dMassSetSphereTotal(&m, scene_.robot.mass, scene_.robot.radius);
+  dBodySetMass(robot, &m);
+  bodies_.push_back(robot);
+  for (int index : contacts_gen_.movable_bodies()) {
+    dBodyID b = dBodyCreate(world_);
+    const dMass bm = body_mass(scene_.bodies[static_cast<std::size_t>(index)]);
+    dBodySetMass(b, &bm);
+    bodies_.push_back(b);
+  }
+
+  // Friction per pair of participants: index 0 the robot, i + 1 scene body i, n + 1 the floor.
+  const std::size_t n = scene_.bodies.size() + 2;
+  auto material = [&](std::size_t p) -> const std::string& {
+    static const std::string floor = "floor";
+    if (p == 0) return scene_.robot.material;
+    if (p == n - 1) return floor;
+    return scene_.bodies[p - 1].material;
+  };
+  mu_.resize(n * n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) mu_[a * n + b] = scene_.friction(material(a), material(b));
+
+  body_of_scene_body_.assign(scene_.bodies.size(), nullptr);
+  slot_of_scene_body_.assign(scene_.bodies.size(), -1);
+  for (std::size_t i = 0; i < movable_bodies().size(); ++i) {
+    body_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = bodies_[i + 1];
+    slot_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = static_cast<int>(i + 1);
+  }
+  resting_.assign(bodies_.size(), 0);
+  poses_.resize(bodies_.size());
+  write_state(initial_state());
+}
+
+World::~World() {
+  dJointGroupDestroy(contact_group_);
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
+  dWorldDestroy(world_);  // destroys the bodies too
+  dThreadingFreeImplementation(threading_);
+}
+
+std::vector<Real> World::initial_state() {
+  std::vector<Real> x(static_cast<std::size_t>(state_dimension()), 0.0);
+  auto put = [&](int slot, double px, double py, double pz, double yaw_deg) {
+    Real* s = x.data() + kBodyStateSize * slot;
+    s[kPos] = px;
+    s[kPos + 1] = py;
+    s[kPos + 2] = pz;
+    const double half = 0.5 * yaw_deg * kDegToRad;
+    s[kQuat] = std::cos(half);  // rotation about z: (cos, 0, 0, sin) of half the angle
+    s[kQuat + 3] = std::sin(half);
+  };
+  put(0, scene_.robot.start.x(), scene_.robot.start.y(), scene_.robot.radius, 0.0);
+  for (int slot = 1; slot < slot_count(); ++slot) {
+    const BodySpec& b = scene_.bodies[static_cast<std::size_t>(movable_bodies()[slot - 1])];
+    put(slot, b.x, b.y, b.rest_z(), b.yaw_deg);
+  }
+  // Canonical: what ODE holds once the state is written.
+  write_state(x);
+  read_state(x);
+  return x;
+}
+
+void World::set_canonical_quaternion(dBodyID body, const dReal* q) {
+  dQuaternion wanted = {q[0], q[1], q[2], q[3]};
+  for (int round = 0; round < kMaxCanonicalRounds; ++round) {
+    dBodySetQuaternion(body, wanted);  // normalises
+    const dReal* got = dBodyGetQuaternion(body);
+    if (std::memcmp(got, wanted, sizeof(dQuaternion)) == 0) return;
+    std::memcpy(wanted, got, sizeof(dQuaternion));
+  }
+}
+
+void World::write_state(StateView x) {
+  for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
+    const Real* s = x.data() + kBodyStateSize * slot;
+    dBodyID b = bodies_[slot];
+    dBodySetPosition(b, s[kPos], s[kPos + 1], s[kPos + 2]);
+    set_canonical_quaternion(b, s + kQuat);
+    dBodySetLinearVel(b, s[kLinVel], s[kLinVel + 1], s[kLinVel + 2]);
+    dBodySetAngularVel(b, s[kAngVel], s[kAngVel + 1], s[kAngVel + 2]);
+    dBodySetForce(b, 0, 0, 0);
+    dBodySetTorque(b, 0, 0, 0);
+    dBodyEnable(b);
+  }
+  collide();
+}
+
+void World::read_state(MutableStateView x) const {
+  for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
+    Real* s = x.data() + kBodyStateSize * slot;
+    const dBodyID b = bodies_[slot];
+    std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
+    std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
+    std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
+    std::memcpy(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
+  }
+}
+
+Real World::friction(int a, int b) const {
+  const std::size_t n = scene_.bodies.size() + 2;
+  auto index = [&](int who) -> std::size_t {
+    if (who == kRobotId) return 0;
+    if (who == kFloorId) return n - 1;
+    return static_cast<std::size_t>(who) + 1;
+  };
+  return mu_[index(a) * n + index(b)];
+}
+
+void World::collide() {
+  for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
+    const dReal* p = dBodyGetPosition(bodies_[slot]);
+    const dReal* r = dBodyGetRotation(bodies_[slot]);  // 3 x 4, row-major
+    poses_[slot].position = {p[0], p[1], p[2]};
+    poses_[slot].rotation << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  }
+  contacts_gen_.collide(poses_, contacts_);
+}
+
+bool World::is_resting(int slot) const {
+  dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  for (int k = 0; k < 3; ++k)
+    if (!(std::fabs(v[k]) < kRestLinearSpeed && std::fabs(w[k]) < kRestAngularSpeed)) return false;
+  if (!(std::fabs(q[1]) < kRestTilt && std::fabs(q[2]) < kRestTilt)) return false;
+  // Touched by nothing but the floor, and standing on it.
+  const int id = contacts_gen_.id_of_slot(slot);
+  int on_floor = 0;
+  for (const Contact& c : contacts_) {
+    if (!c.involves(id)) continue;
+    if (c.b != kFloorId) return false;
+    ++on_floor;
+  }
+  return on_floor > 0;
+}
+
+void World::step(Real fx, Real fy) {
+  const WorldSpec& w = scene_.world;
+  ++steps_;
+  // Step 1: bodies at rest sit this step out (a deterministic rule on the state: see world.hpp).
+  bool any_resting = false;
+  for (int slot = 1; slot < slot_count(); ++slot) {
+    const bool rest = w.sleep_resting_bodies && is_resting(slot);
+    resting_[static_cast<std::size_t>(slot)] = rest ? 1 : 0;
+    any_resting = any_resting || rest;
+  }
+  auto resting_id = [&](int who) {  // is participant `who` a resting body?
+    if (!any_resting || who < 0) return false;
+    const int slot = slot_of_scene_body_[static_cast<std::size_t>(who)];
+    return slot > 0 && resting_[static_cast<std::size_t>(slot)] != 0;
+  };
+
+  // Step 2: one contact joint per contact, alive for this step only. ODE's normal points into
+  // the first body (moving body 1 along it separates the pair): ours points from a to b, so it
+  // is negated.
+  auto body_of = [&](int who) -> dBodyID {  // null: a fixed body or the floor, static in ODE
+    return who == kRobotId ? bodies_[0] : who == kFloorId ? nullptr
+                                                          : body_of_scene_body_[who];
+  };
+  for (const Contact& c : contacts_) {
+    if (resting_id(c.a)) continue;  // only floor contacts: see is_resting()
+    dContact joint;
+    std::memset(&joint, 0, sizeof(joint));
+    joint.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    joint.surface.mu = friction(c.a, c.b);
+    joint.surface.soft_erp = w.contact_erp;
+    joint.surface.soft_cfm = w.contact_cfm;
+    for (int k = 0; k < 3; ++k) {
+      joint.geom.pos[k] = c.position[k];
+      joint.geom.normal[k] = -c.normal[k];
+    }
+    joint.geom.depth = c.depth;
+    dJointID j = dJointCreateContact(world_, contact_group_, &joint);
+    dJointAttach(j, body_of(c.a), body_of(c.b));
+  }
+
+  // Step 3: the robot's force, the solver (resting bodies disabled, exactly still), canonical
+  // quaternions, and the contacts at the new configuration.
+  dBodyAddForce(bodies_[0], fx, fy, 0.0);
+  for (int slot = 1; any_resting && slot < slot_count(); ++slot)
+    if (resting_[static_cast<std::size_t>(slot)]) {
+      dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+      dBodySetLinearVel(b, 0, 0, 0);
+      dBodySetAngularVel(b, 0, 0, 0);
+      dBodyDisable(b);
+    }
+  const long failures_before = lcp_failures;
+  if (w.solver == Solver::kStep) {
+    dWorldStep(world_, w.ode_step);
+  } else {
+    dRandSetSeed(kQuickStepSeed);
+    dWorldQuickStep(world_, w.ode_step);
+  }
+  if (lcp_failures != failures_before) ++solver_failures_;
+  dJointGroupEmpty(contact_group_);
+  for (int slot = 1; any_resting && slot < slot_count(); ++slot)
+    if (resting_[static_cast<std::size_t>(slot)]) dBodyEnable(bodies_[static_cast<std::size_t>(slot)]);
+  for (dBodyID b : bodies_) set_canonical_quaternion(b, dBodyGetQuaternion(b));
+  collide();
+}
+
+Real World::energy() const {
+  Real e = 0.0;
+  const Eigen::Vector3d g = scene_.world.gravity;
+  for (dBodyID b : bodies_) {
+    dMass m;
+    dBodyGetMass(b, &m);
+    const Eigen::Map<const Eigen::Vector3d> v(dBodyGetLinearVel(b));
+    const Eigen::Map<const Eigen::Vector3d> p(dBodyGetPosition(b));
+    Eigen::Vector3d w_body;  // angular velocity in the body frame, where the inertia is constant
+    dBodyVectorFromWorld(b, dBodyGetAngularVel(b)[0], dBodyGetAngularVel(b)[1],
+                         dBodyGetAngularVel(b)[2], w_body.data());
+    Eigen::Matrix3d inertia;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) inertia(r, c) = m.I[r * 4 + c];
+    e += 0.5 * m.mass * v.squaredNorm() + 0.5 * w_body.dot(inertia * w_body) - m.mass * g.dot(p);
+  }
+  return e;
+}
+
+}  // namespace physplan::physics

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Tests of the physics module (owned by the physics engineer). Scenes are read from the source tree.
+physplan_add_test(test_physics
+  SOURCES test_scene.cpp test_free_path.cpp test_world.cpp test_push_system.cpp
+  LIBS physplan::physics)
+target_compile_definitions(test_physics PRIVATE
+  PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
+find_package(Threads REQUIRED)
+target_link_libraries(test_physics PRIVATE Threads::Threads)
+
+# RRT on paper_a: the planners are used here only, physics never depends on them.
+if(TARGET physplan_planners)
+  physplan_add_test(test_physics_rrt SOURCES test_rrt_paper_a.cpp
+                    LIBS physplan::physics physplan::planners)
+  target_compile_definitions(test_physics_rrt PRIVATE
+    PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
+endif()
