@@ -62,6 +62,9 @@ foreach(module physics knowledge metrics)
   endif()
 endforeach()
 
+# bench before tests and tutorials: tests/bench tests physplan-bench's library.
+add_subdirectory(bench)
+
 if(PHYSPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -72,6 +75,4 @@ if(PHYSPLAN_BUILD_TUTORIALS)
   endif()
   add_subdirectory(tutorials)
 endif()
-add_subdirectory(bench)
-
 include(cmake/PhysplanInstall.cmake)

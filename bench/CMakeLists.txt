@@ -23,10 +23,3 @@ if(PHYSPLAN_BUILD_BENCH)
   add_subdirectory(micro)
 endif()
 
-# physplan-bench library (report engineer: temporary) --------------------------------------
-# physplan_bench_lib itself is defined in paper/CMakeLists.txt; this only adds its tests
-# (tests/bench). The lead moves it into tests/CMakeLists.txt as `add_subdirectory(bench)`.
-if(TARGET physplan_bench_lib AND PHYSPLAN_BUILD_TESTS)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/bench ${PROJECT_BINARY_DIR}/tests/bench)
-endif()
-# end physplan-bench library (report engineer) ---------------------------------------------

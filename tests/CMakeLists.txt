@@ -26,3 +26,7 @@ endif()
 if(TARGET physplan_knowledge)
   add_subdirectory(knowledge)
 endif()
+
+if(TARGET physplan_bench_lib)
+  add_subdirectory(bench)
+endif()

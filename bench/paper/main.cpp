@@ -28,10 +28,11 @@ std::vector<std::string> split(const std::string& text) {
   return parts;
 }
 
-// The default per-run time limit: chosen so that the default benchmark (3 scenes x 5 planners x
-// 10 runs on 2 workers) ends in about 10 minutes even if every run took the whole limit... it
-// does not: most runs take well under a second; the limit bounds the rare slow run.
-constexpr double kDefaultTimeLimit = 30.0;
+// The default per-run time limit. Most runs take well under a second (bench/README.md), so the
+// default benchmark (3 scenes x 5 planners x 10 runs on 2 workers) ends in a minute or two; the
+// limit, the one of OMPL's reference run, only bounds a rare slow run. --time-limit 500 gives
+// the paper's.
+constexpr double kDefaultTimeLimit = 60.0;
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <ctime>
 #include <csignal>
 #include <cstring>
 #include <map>
@@ -158,7 +159,11 @@ RunRecord run_one(const Config& config, const physics::Scene& scene, const Job& 
   if (!checked.all_steps_valid) r.broken_rule = checking_rules.set.last_rejection().rule;
   r.success = result.status == Status::kExact && r.replay_reaches_goal && r.rules_respected;
 
-  if (!picture_file.empty()) draw_solution(scene, planner->exploration_tree(), path, picture_file);
+  if (!picture_file.empty()) {
+    const PictureStyle style{planner_label(job.planner) + " on " + r.scene + ", run 0",
+                             planner_colour(job.planner)};
+    draw_solution(scene, planner->exploration_tree(), path, picture_file, style);
+  }
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
@@ -229,6 +234,18 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
   if (saved.rules != now.rules) differs("--no-rules setting");
 }
 
+std::string now_as_text() {
+  const std::time_t t = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+  return text;
+}
+
+// What every planner is given besides its seed (the same for all, as in the paper).
+std::map<std::string, std::string> planner_settings(const std::vector<physics::Scene>& scenes) {
+  return {{"goal_bias", std::to_string(scenes.front().planning.goal_bias)}};
+}
+
 std::vector<physics::Scene> load_scenes(const Config& config) {
   std::vector<physics::Scene> scenes;
   for (const SceneRef& s : config.scenes) scenes.push_back(physics::load_scene(s.file));
@@ -239,6 +256,7 @@ std::vector<physics::Scene> load_scenes(const Config& config) {
 
 int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
   validate(config);
+  const std::string started_at = now_as_text();
   const std::vector<physics::Scene> scenes = load_scenes(config);  // errors before any work
   const fs::path out = config.out_dir;
   std::error_code ec;
@@ -309,7 +327,10 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
   std::signal(SIGTERM, SIG_DFL);
   if (failure) std::rethrow_exception(failure);
 
-  write_report(config, records);
+  ReportOptions options;
+  options.started_at = started_at;
+  for (const std::string& planner : config.planners) options.planner_settings[planner] = planner_settings(scenes);
+  write_report(config, records, progress, options);
   return static_cast<int>(todo.size());
 }
 
@@ -347,7 +368,7 @@ void merge_results(const std::vector<std::string>& dirs, const std::string& out_
   }
   if (!results) throw std::invalid_argument("merge: cannot write to " + out_dir);
   log << "merge: " << records.size() << " runs into " << out_dir << "\n";
-  write_report(merged, records);
+  write_report(merged, records, log);
 }
 
 }  // namespace physplan::bench

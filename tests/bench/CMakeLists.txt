@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# tests/bench: physplan-bench's parts, tested with hand-made run records (no planning).
+find_package(GTest REQUIRED)  # its targets are per folder: needed while bench/ adds this one
+include(GoogleTest)
+physplan_add_test(test_report SOURCES test_report.cpp LIBS physplan_bench_lib)
+target_compile_definitions(test_report PRIVATE
+  PHYSPLAN_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/bench/scenes"
+  PHYSPLAN_REPORT_SAMPLE_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_sample")
+
+# OMPL's own script reads the logs into an SQLite database (label ompl; Debian: ompl-demos).
+find_program(PHYSPLAN_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
+if(PHYSPLAN_OMPL_BENCHMARK_STATISTICS)
+  add_test(NAME bench.ompl_benchmark_statistics
+    COMMAND ${CMAKE_COMMAND} -DTEST_REPORT=$<TARGET_FILE:test_report>
+            -DSCRIPT=${PHYSPLAN_OMPL_BENCHMARK_STATISTICS}
+            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/ompl_check
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/ompl_benchmark_statistics.cmake)
+  set_tests_properties(bench.ompl_benchmark_statistics PROPERTIES LABELS ompl TIMEOUT 300)
+else()
+  message(STATUS "ompl_benchmark_statistics not found (Debian package ompl-demos): the test "
+                 "that reads physplan's OMPL logs with it (label ompl) is not registered")
+endif()

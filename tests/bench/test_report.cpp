@@ -1,0 +1,545 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The benchmark report, from hand-made run records (no planning): the tables' numbers, the OMPL
+// log's exact structure, the CSV, the figures, the pictures and the animation.
+#include <gtest/gtest.h>
+#include <unistd.h>  // getpid
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "physplan/physics/push_system.hpp"
+#include "pictures.hpp"
+#include "report.hpp"
+
+namespace physplan::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = PHYSPLAN_TEST_SCENES_DIR;
+
+// A fresh folder under the system's temporary directory, removed at the end of the test.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() /
+              ("physplan_test_report_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string str() const { return path_.string(); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string read(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Pushes paper_a's cube1 (at (20, 100)) to the east: accelerate, coast into it, keep coasting.
+const std::vector<double> kPushControls{10.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+const std::vector<int> kPushSteps{20, 50, 50};
+
+RunRecord record(const std::string& scene, const std::string& planner, int run, bool success,
+                 double time, double action = 0.0) {
+  RunRecord r;
+  r.scene = scene;
+  r.planner = planner;
+  r.run = run;
+  r.seed = 1000u + static_cast<std::uint64_t>(run);
+  r.status = success ? "exact" : "none";
+  r.time = time;
+  r.iterations = std::int64_t{100} * (run + 1);
+  r.propagations = std::int64_t{90} * (run + 1);
+  r.tree_size = 50;
+  r.propagate_seconds = 0.75 * time;
+  r.other_seconds = 0.25 * time;
+  r.replay_reaches_goal = success;
+  r.rules_respected = success;
+  r.success = success;
+  r.steps_checked = 1000;
+  r.rule_rejections = {{"axis-only", 31}, {"no-fixed-contact", 0}};
+  r.physics_stops = {{"robot touches a fixed body", 4}};
+  r.wall_seconds = time + 0.1;
+  if (success) {
+    r.action = action;
+    r.power = 2.0 * action;
+    r.smoothness = 3.0 * action;
+    r.duration = 8.4;
+    r.path_length = 120.0;
+    r.segments = 3;
+    r.controls = kPushControls;
+    r.steps = kPushSteps;
+  }
+  return r;
+}
+
+// Two scenes x three planners x four runs: KPIECE fast and always successful, RRT slow with one
+// failure and one approximate solution, EST never successful.
+Config sample_config(const std::string& out_dir) {
+  Config c;
+  c.scenes = {{"paper_a", kScenes + "/paper_a.yaml"}, {"paper_b", kScenes + "/paper_b.yaml"}};
+  c.planners = {"rrt", "est", "kpiece"};
+  c.runs = 4;
+  c.time_limit = 10.0;
+  c.seed = 7;
+  c.out_dir = out_dir;
+  c.version = "0.1.0";
+  return c;
+}
+
+std::vector<RunRecord> sample_records() {
+  std::vector<RunRecord> records;
+  for (const std::string scene : {"paper_a", "paper_b"}) {
+    for (int i = 0; i < 4; ++i)
+      records.push_back(record(scene, "kpiece", i, true, 1.0 + i, 10.0 + i));
+    records.push_back(record(scene, "rrt", 0, true, 5.0, 20.0));
+    records.push_back(record(scene, "rrt", 1, true, 6.0, 30.0));
+    records.push_back(record(scene, "rrt", 2, true, 7.0, 40.0));
+    RunRecord failed = record(scene, "rrt", 3, false, 12.5);  // over the limit: capped at 10
+    failed.status = "approximate";
+    records.push_back(failed);
+    for (int i = 0; i < 4; ++i) records.push_back(record(scene, "est", i, false, 10.0));
+  }
+  return records;
+}
+
+// --- The statistics ---------------------------------------------------------------------------
+
+TEST(ReportSummary, CountsSuccessExactAndApproximateApart) {
+  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const CellSummary* rrt = s.find("paper_a", "rrt");
+  ASSERT_NE(rrt, nullptr);
+  EXPECT_EQ(rrt->runs, 4);
+  EXPECT_EQ(rrt->successes, 3);
+  EXPECT_EQ(rrt->exact, 3);
+  EXPECT_EQ(rrt->approximate, 1);
+  EXPECT_DOUBLE_EQ(rrt->success.rate, 0.75);
+  const metrics::Rate wilson = metrics::success_rate(3, 4);
+  EXPECT_DOUBLE_EQ(rrt->success.ci.low, wilson.ci.low);
+  EXPECT_DOUBLE_EQ(rrt->success.ci.high, wilson.ci.high);
+  EXPECT_EQ(rrt->first_success, 0);
+  EXPECT_EQ(s.find("paper_a", "est")->successes, 0);
+  EXPECT_EQ(s.find("paper_a", "est")->first_success, -1);
+  EXPECT_EQ(s.find("paper_a", "nothing"), nullptr);
+  EXPECT_EQ(s.scenes, (std::vector<std::string>{"paper_a", "paper_b"}));
+  EXPECT_EQ(s.planners, (std::vector<std::string>{"rrt", "est", "kpiece"}));
+}
+
+TEST(ReportSummary, MetricsOverSuccessfulRunsTimeAllCappedAtTheLimit) {
+  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const CellSummary& rrt = *s.find("paper_a", "rrt");
+  EXPECT_EQ(rrt.stats.at(Metric::kTime).n, 3);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kTime).mean, 6.0);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kTime).median, 6.0);
+  EXPECT_EQ(rrt.stats.at(Metric::kTimeAll).n, 4);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kTimeAll).mean, (5.0 + 6.0 + 7.0 + 10.0) / 4.0);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kTimeAll).median, 6.5);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kAction).mean, 30.0);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kPower).median, 60.0);
+  EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kSmoothness).mean, 90.0);
+  EXPECT_EQ(s.find("paper_a", "est")->stats.at(Metric::kAction).n, 0);
+  ASSERT_TRUE(rrt.outside_propagation.has_value());
+  EXPECT_NEAR(*rrt.outside_propagation, 0.25, 1e-12);
+  EXPECT_EQ(rrt.rule_rejections.at("axis-only"), 4 * 31);
+  EXPECT_EQ(rrt.steps_checked, 4000);
+}
+
+TEST(ReportSummary, OverallPoolsEveryScene) {
+  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const CellSummary* kpiece = s.find(kOverall, "kpiece");
+  ASSERT_NE(kpiece, nullptr);
+  EXPECT_EQ(kpiece->runs, 8);
+  EXPECT_EQ(kpiece->successes, 8);
+  EXPECT_DOUBLE_EQ(kpiece->stats.at(Metric::kTime).mean, 2.5);
+  EXPECT_DOUBLE_EQ(kpiece->stats.at(Metric::kAction).median, 11.5);
+}
+
+// --- summary.md ------------------------------------------------------------------------------
+
+TEST(ReportSummary, MarkdownHasTheTablesTestsAndReadings) {
+  TempDir dir("markdown");
+  std::ostringstream terminal;
+  ReportOptions options;
+  options.animations = false;
+  write_report(sample_config(dir.str()), sample_records(), terminal, options);
+  const std::string md = read(dir.file("summary.md"));
+  EXPECT_EQ(md, terminal.str());
+  EXPECT_NE(md.find("## paper_a"), std::string::npos);
+  EXPECT_NE(md.find("## Overall"), std::string::npos);
+  EXPECT_NE(md.find("75 % (3/4)"), std::string::npos);
+  EXPECT_NE(md.find("0 % (0/4)"), std::string::npos);
+  EXPECT_NE(md.find("axis-only rejected 3.1 %"), std::string::npos) << md;
+  EXPECT_NE(md.find("physics refused 16 steps (robot touches a fixed body 16)"), std::string::npos);
+  // KPIECE's times 1..4 all below RRT's 5..10: the exact U test gives p = 2/70 = 0.029.
+  EXPECT_NE(md.find("KPIECE is faster than RRT on paper_a (time, all runs: median 2.5 vs 6.5 s; "
+                    "p = 0.029)"),
+            std::string::npos)
+      << md;
+  // The outcome row of RRT on paper_a: mean time over all runs 7, median 6.5.
+  EXPECT_TRUE(std::regex_search(
+      md, std::regex(R"(\| RRT +\| +4 \| +75 % \(3/4\) \|.*\| +7 \| .*\| +6\.5 \|)")))
+      << md;
+  EXPECT_NE(md.find("## Animations\n\n- not requested"), std::string::npos);
+}
+
+// --- The OMPL log ----------------------------------------------------------------------------
+
+// Reads a log back, line by line, exactly as shared/reference/ompl-benchmark-log.md describes it.
+struct ParsedLog {
+  int experiment_properties = 0, planners = 0;
+  std::vector<std::string> planner_names;
+  std::vector<std::vector<std::string>> common, run_properties;
+  std::vector<std::vector<std::vector<std::string>>> runs;  // per planner, per run, values
+};
+
+ParsedLog parse_log(const std::string& text) {
+  const std::vector<std::string> lines = lines_of(text);
+  std::size_t i = 0;
+  auto next = [&]() -> const std::string& {
+    if (i >= lines.size()) throw std::runtime_error("the log ends early");
+    return lines[i++];
+  };
+  auto leading_count = [](const std::string& line, const std::string& rest) {
+    std::smatch m;
+    if (!std::regex_match(line, m, std::regex(R"((\d+) )" + rest)))
+      throw std::runtime_error("expected '<n> " + rest + "', got '" + line + "'");
+    return std::stoi(m[1]);
+  };
+  ParsedLog log;
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"(physplan version \S+)")));
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"(Experiment \S+)")));
+  log.experiment_properties = leading_count(next(), "experiment properties");
+  for (int k = 0; k < log.experiment_properties; ++k)
+    EXPECT_TRUE(std::regex_match(
+        next(), std::regex(R"([a-z_]+ (BOOLEAN|INTEGER|REAL|VARCHAR\(\d+\)) = .+)")));
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"(Running on \S+)")));
+  EXPECT_TRUE(
+      std::regex_match(next(), std::regex(R"(Starting at \d{4}-\d\d-\d\d \d\d:\d\d:\d\d)")));
+  for (int block = 0; block < 2 && i < lines.size() && lines[i] == "<<<|"; ++block) {
+    ++i;
+    while (next() != "|>>>") {
+    }
+  }
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"(\d+ is the random seed)")));
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"([0-9.e+-]+ seconds per run)")));
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"([0-9.]+ MB per run)")));
+  EXPECT_TRUE(std::regex_match(next(), std::regex(R"(\d+ runs per planner)")));
+  EXPECT_TRUE(
+      std::regex_match(next(), std::regex(R"([0-9.e+-]+ seconds spent to collect the data)")));
+  EXPECT_EQ(next(), "1 enum type");
+  EXPECT_EQ(next(),
+            "status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|"
+            "Timeout|Approximate solution|Exact solution|Crash|Unknown status");
+  log.planners = leading_count(next(), "planners");
+  for (int p = 0; p < log.planners; ++p) {
+    log.planner_names.push_back(next());
+    const int c = leading_count(next(), "common properties");
+    log.common.emplace_back();
+    for (int k = 0; k < c; ++k) {
+      const std::string& line = next();
+      EXPECT_NE(line.find(" = "), std::string::npos) << line;
+      log.common.back().push_back(line.substr(0, line.find(" = ")));
+    }
+    const int r = leading_count(next(), "properties for each run");
+    log.run_properties.emplace_back();
+    for (int k = 0; k < r; ++k) {
+      const std::string& line = next();
+      EXPECT_TRUE(std::regex_match(
+          line, std::regex(R"([a-z_ ]+ (BOOLEAN|INTEGER|REAL|ENUM|VARCHAR\(\d+\)))")))
+          << line;
+      log.run_properties.back().push_back(line);
+    }
+    const int n = leading_count(next(), "runs");
+    log.runs.emplace_back();
+    for (int k = 0; k < n; ++k) {
+      const std::string& line = next();
+      EXPECT_EQ(line.substr(line.size() - 2), "; ");
+      std::vector<std::string> values;
+      for (std::size_t at = 0, end; (end = line.find("; ", at)) != std::string::npos; at = end + 2)
+        values.push_back(line.substr(at, end - at));
+      EXPECT_EQ(static_cast<int>(values.size()), r) << line;
+      log.runs.back().push_back(values);
+    }
+    EXPECT_EQ(next(), ".");
+  }
+  EXPECT_EQ(i, lines.size()) << "lines after the last planner";
+  return log;
+}
+
+TEST(OmplLog, HasExactlyTheDocumentedStructure) {
+  TempDir dir("ompl");
+  ReportOptions options;
+  options.started_at = "2024-05-01 12:00:00";
+  options.host = "testhost";
+  options.planner_settings = {{"kpiece", {{"goal_bias", "0.1"}}}};
+  write_ompl_log(sample_config(dir.str()), "paper_a", sample_records(), dir.file("paper_a.log"),
+                 options);
+  const std::string text = read(dir.file("paper_a.log"));
+  ASSERT_TRUE(text.ends_with(".\n"));
+  const ParsedLog log = parse_log(text);
+  EXPECT_NE(text.find("Running on testhost\nStarting at 2024-05-01 12:00:00\n<<<|\n"),
+            std::string::npos);
+  EXPECT_EQ(log.planners, 3);
+  EXPECT_EQ(log.planner_names,
+            (std::vector<std::string>{"control_RRT", "control_EST", "control_KPIECE"}));
+  for (int p = 0; p < 3; ++p) {
+    const std::vector<std::string>& common = log.common[static_cast<std::size_t>(p)];
+    EXPECT_NE(std::find(common.begin(), common.end(), "goal_bias"), common.end());
+    EXPECT_NE(std::find(common.begin(), common.end(), "time_limit"), common.end());
+    const std::vector<std::string>& props = log.run_properties[static_cast<std::size_t>(p)];
+    for (const char* required :
+         {"time REAL", "solved BOOLEAN", "status ENUM", "approximate solution BOOLEAN",
+          "correct solution BOOLEAN", "graph states INTEGER", "solution length REAL",
+          "solution segments INTEGER", "iterations INTEGER", "propagations INTEGER", "action REAL",
+          "power REAL", "smoothness REAL", "rule rejections axis_only INTEGER",
+          "physics stops robot_touches_a_fixed_body INTEGER"})
+      EXPECT_NE(std::find(props.begin(), props.end(), required), props.end()) << required;
+    EXPECT_EQ(log.runs[static_cast<std::size_t>(p)].size(), 4u);
+  }
+  EXPECT_NE(text.find("goal_bias = 0.1\n"), std::string::npos);  // the given setting wins
+  // RRT's runs 0..3: exact, exact, exact, approximate (status 6, 6, 6, 5; solved 1, 1, 1, 0).
+  const auto& props = log.run_properties[0];
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(props.begin(), props.end(), name) - props.begin());
+  };
+  const auto& rrt = log.runs[0];
+  EXPECT_EQ(rrt[0][column("status ENUM")], "6");
+  EXPECT_EQ(rrt[3][column("status ENUM")], "5");
+  EXPECT_EQ(rrt[3][column("solved BOOLEAN")], "0");
+  EXPECT_EQ(rrt[3][column("approximate solution BOOLEAN")], "1");
+  EXPECT_EQ(rrt[3][column("action REAL")], "");  // no solution: an empty value (NULL)
+  EXPECT_EQ(rrt[0][column("time REAL")], "5");
+  EXPECT_EQ(log.runs[1][0][column("status ENUM")], "4");  // EST: none -> Timeout
+}
+
+// --- runs.csv --------------------------------------------------------------------------------
+
+TEST(RunsCsv, OneRowPerRunWithEveryFieldButTheControls) {
+  TempDir dir("csv");
+  std::vector<RunRecord> records = sample_records();
+  records[0].broken_rule = "axis-only, then \"more\"";
+  write_runs_csv(records, dir.file("runs.csv"));
+  const std::vector<std::string> lines = lines_of(read(dir.file("runs.csv")));
+  ASSERT_EQ(lines.size(), records.size() + 1);
+  const std::string& header = lines[0];
+  for (const char* column :
+       {"scene", "planner", "run", "seed", "status", "time", "success", "action", "power",
+        "smoothness", "duration", "path_length", "steps_checked", "wall_seconds", "rule_axis-only",
+        "rule_no-fixed-contact", "stop_robot touches a fixed body"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  EXPECT_EQ(header.find("controls"), std::string::npos);
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  EXPECT_NE(lines[1].find(R"("axis-only, then ""more""")"), std::string::npos);
+  EXPECT_EQ(std::count(lines[2].begin(), lines[2].end(), ','), columns - 1);
+  EXPECT_EQ(lines[1].substr(0, 19), "paper_a,kpiece,0,10");
+}
+
+// --- Figures ---------------------------------------------------------------------------------
+
+TEST(Figures, AreSvgDocumentsOnePerMetric) {
+  TempDir dir("figures");
+  const std::vector<std::string> files =
+      write_figures(summarize(sample_config(dir.str()), sample_records()), dir.str(), "mm");
+  ASSERT_EQ(files.size(), 5u);
+  for (const char* name : {"time", "success", "action", "power", "smoothness"}) {
+    const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
+    EXPECT_TRUE(svg.starts_with("<svg")) << name;
+    EXPECT_TRUE(svg.ends_with("</svg>\n")) << name;
+    EXPECT_EQ(count_of(svg, "<svg"), 1);
+    EXPECT_EQ(count_of(svg, "<text"), count_of(svg, "</text>"));
+    EXPECT_EQ(count_of(svg, "&"), count_of(svg, "&amp;") + count_of(svg, "&lt;") +
+                                      count_of(svg, "&gt;") + count_of(svg, "&quot;"));
+    for (const char* label : {"paper_a", "paper_b", "overall", "RRT", "EST", "KPIECE", "95 % CI"})
+      EXPECT_NE(svg.find(label), std::string::npos) << name << ": " << label;
+  }
+  EXPECT_NE(read(dir.file("figure_action.svg")).find("action [N s mm]"), std::string::npos);
+  EXPECT_NE(read(dir.file("figure_time.svg")).find("time limit 10 s"), std::string::npos);
+}
+
+TEST(Figures, PlannerWithoutSuccessGetsNoBarButANote) {
+  TempDir dir("nobar");
+  write_figures(summarize(sample_config(dir.str()), sample_records()), dir.str());
+  for (const char* name : {"success", "action", "power", "smoothness"}) {
+    const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
+    EXPECT_EQ(count_of(svg, R"(data-planner="est")"), 0) << name;
+    EXPECT_EQ(count_of(svg, R"(data-planner="kpiece")"), 3) << name;  // 2 scenes + overall
+    EXPECT_EQ(count_of(svg, "no success"), 3) << name;
+    EXPECT_EQ(count_of(svg, R"(class="error-bar")"), 6) << name;  // rrt, kpiece: n >= 2
+  }
+  // Time counts every run, capped at the limit: EST's bar is the limit itself, with the note.
+  const std::string time = read(dir.file("figure_time.svg"));
+  EXPECT_NE(time.find(R"(data-group="paper_a" data-planner="est" data-value="10")"),
+            std::string::npos);
+  EXPECT_EQ(count_of(time, "no success"), 3);
+}
+
+// --- Pictures --------------------------------------------------------------------------------
+
+TEST(Pictures, PlannersKeepTheirColoursAndNames) {
+  EXPECT_EQ(planner_colour("kpiece"), planner_colour("kpiece"));
+  std::vector<std::string> colours;
+  for (const char* p : {"rrt", "est", "kpiece", "syclop-rrt", "syclop-est"})
+    colours.push_back(planner_colour(p));
+  std::sort(colours.begin(), colours.end());
+  EXPECT_EQ(std::unique(colours.begin(), colours.end()), colours.end());
+  EXPECT_EQ(planner_colour("my-planner"), planner_colour("my-planner"));
+  EXPECT_EQ(planner_label("syclop-rrt"), "SyCLoP-RRT");
+  EXPECT_EQ(planner_label("my-planner"), "my-planner");
+}
+
+TEST(Pictures, ReplayChainsTheSegmentsFromTheStart) {
+  const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
+  const Replay r = replay(scene, kPushControls, kPushSteps);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.steps(), 120);
+  EXPECT_EQ(r.segment_end, (std::vector<int>{20, 70, 120}));
+  EXPECT_NEAR(r.state(0)[0], -84.24, 1e-9);
+  // a = 10 units/s^2 under ODE's semi-implicit Euler: x_n = x_0 + a dt^2 n (n + 1) / 2.
+  EXPECT_NEAR(r.state(20)[0], -84.24 + 10.0 * 0.07 * 0.07 * 20 * 21 / 2, 1e-6);
+  EXPECT_THROW(replay(scene, {1.0}, {10}), std::invalid_argument);
+}
+
+TEST(Pictures, AnimationMovesThePushedCubeAndLoops) {
+  TempDir dir("animation");
+  const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
+  const AnimationInfo info =
+      write_animation(scene, kPushControls, kPushSteps, dir.file("a.svg"), {"test", "#d62728"});
+  EXPECT_EQ(info.steps, 120);
+  EXPECT_NEAR(info.duration, 120 * 0.07, 1e-9);
+  const std::string svg = read(dir.file("a.svg"));
+  EXPECT_TRUE(svg.starts_with("<svg"));
+  EXPECT_TRUE(svg.ends_with("</svg>\n"));
+  EXPECT_NE(svg.find(R"(repeatCount="indefinite")"), std::string::npos);
+  EXPECT_NE(svg.find(R"(dur="9.400s")"), std::string::npos);  // 8.4 s of motion, 1 s hold
+  // The translate keyframes of a body: its first and last positions (canvas pixels).
+  auto first_and_last = [&](const std::string& body) {
+    const std::size_t g = svg.find("data-body=\"" + body + "\"");
+    EXPECT_NE(g, std::string::npos) << body;
+    const std::size_t v = svg.find("values=\"", g) + 8;
+    const std::string values = svg.substr(v, svg.find('"', v) - v);
+    return std::make_pair(values.substr(0, values.find(';')), values.substr(values.rfind(';') + 1));
+  };
+  const auto robot = first_and_last("robot");
+  EXPECT_NE(robot.first, robot.second);
+  const auto cube = first_and_last("cube1");
+  EXPECT_NE(cube.first, cube.second) << "the robot runs into cube1 and pushes it";
+  // cube3 (at (-90, -40)) is never touched: drawn where it is, not animated.
+  const std::size_t cube3 = svg.find(R"(data-body="cube3")");
+  ASSERT_NE(cube3, std::string::npos);
+  EXPECT_EQ(svg.substr(cube3, svg.find("</g>", cube3) - cube3).find("<animateTransform"),
+            std::string::npos);
+  EXPECT_EQ(count_of(svg, "<g"), count_of(svg, "</g>"));
+}
+
+TEST(Pictures, SolutionShowsTreePathStartAndGoal) {
+  TempDir dir("solution");
+  const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
+  const Replay r = replay(scene, kPushControls, kPushSteps);
+  Tree tree(r.state_dimension, 2);
+  ControlPath path{r.state_dimension, 2, r.dt, {}, kPushControls, kPushSteps};
+  path.states.assign(r.state(0).begin(), r.state(0).end());
+  Index parent = tree.add_root(r.state(0));
+  for (std::size_t i = 0; i < kPushSteps.size(); ++i) {
+    const StateView x = r.state(r.segment_end[i]);
+    path.states.insert(path.states.end(), x.begin(), x.end());
+    parent = tree.add(parent, x, ControlView(kPushControls.data() + 2 * i, 2), kPushSteps[i]);
+  }
+  draw_solution(scene, &tree, path, dir.file("s.svg"), {"KPIECE on paper_a", "#d62728"});
+  const std::string svg = read(dir.file("s.svg"));
+  EXPECT_TRUE(svg.starts_with("<svg"));
+  EXPECT_TRUE(svg.ends_with("</svg>\n"));
+  EXPECT_EQ(count_of(svg, "<path d=\"M"), 1);                    // the tree
+  EXPECT_NE(svg.find("stroke-width=\"3\""), std::string::npos);  // the path, thick
+  EXPECT_NE(svg.find(colour::kGoal), std::string::npos);
+  EXPECT_NE(svg.find(colour::kRobot), std::string::npos);
+  EXPECT_NE(svg.find("tree: 4 nodes · solution: 3 segments, 8.4 s"), std::string::npos);
+  Tree wrong(3, 2);
+  EXPECT_THROW(draw_solution(scene, &wrong, path, dir.file("w.svg")), std::invalid_argument);
+  draw_solution(scene, nullptr, ControlPath{}, dir.file("empty.svg"));
+  EXPECT_NE(read(dir.file("empty.svg")).find("no tree · no solution"), std::string::npos);
+}
+
+// --- The whole folder ------------------------------------------------------------------------
+
+// Also the sample that the ctest bench.ompl_benchmark_statistics feeds to OMPL's script.
+TEST(ReportSample, WritesTheWholeFolder) {
+  const char* env = std::getenv("PHYSPLAN_REPORT_SAMPLE_DIR");
+  const std::string dir = env != nullptr ? env : PHYSPLAN_REPORT_SAMPLE_DIR;
+  fs::remove_all(dir);
+  std::ostringstream terminal;
+  ReportOptions options;
+  options.started_at = "2024-05-01 12:00:00";
+  write_report(sample_config(dir), sample_records(), terminal, options);
+  for (const char* name :
+       {"summary.md", "index.md", "runs.csv", "paper_a.log", "paper_b.log", "figure_time.svg",
+        "figure_success.svg", "figure_action.svg", "figure_power.svg", "figure_smoothness.svg",
+        "animation_paper_a_rrt.svg", "animation_paper_a_kpiece.svg", "animation_paper_b_rrt.svg",
+        "animation_paper_b_kpiece.svg"})
+    EXPECT_TRUE(fs::exists(fs::path(dir) / name)) << name;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "animation_paper_a_est.svg"));
+  const std::string md = read((fs::path(dir) / "summary.md").string());
+  EXPECT_NE(md.find("none for EST on paper_a: no successful run"), std::string::npos);
+  EXPECT_NE(md.find("`animation_paper_a_kpiece.svg`: KPIECE on paper_a, run 0"), std::string::npos);
+  EXPECT_NE(md.find("Lengths are in mm"), std::string::npos);
+  const std::string index = read((fs::path(dir) / "index.md").string());
+  for (const char* name : {"summary.md", "runs.csv", "paper_b.log", "figure_power.svg",
+                           "animation_paper_b_rrt.svg", "index.md"})
+    EXPECT_NE(index.find(std::string("[") + name + "]"), std::string::npos) << name;
+  EXPECT_FALSE(terminal.str().empty());
+}
+
+TEST(ReportSample, UnreadableSceneFileCostsOnlyTheAnimations) {
+  TempDir dir("noscene");
+  Config c = sample_config(dir.str());
+  c.scenes[1].file = dir.file("missing.yaml");
+  std::ostringstream terminal;
+  write_report(c, sample_records(), terminal);
+  const std::string md = read(dir.file("summary.md"));
+  EXPECT_NE(md.find("Scene paper_b: its file could not be read"), std::string::npos);
+  EXPECT_NE(md.find("none for KPIECE on paper_b: the scene file could not be read"),
+            std::string::npos);
+  EXPECT_TRUE(fs::exists(dir.file("paper_b.log")));
+}
+
+TEST(ReportSample, UnwritableFolderThrowsNamingIt) {
+  TempDir dir("unwritable");
+  std::ofstream(dir.file("a_file")) << "not a folder";
+  const std::string bad = dir.file("a_file") + "/results";
+  try {
+    write_report(sample_config(bad), sample_records());
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(write_runs_csv(sample_records(), bad + "/runs.csv"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace physplan::bench
