@@ -187,10 +187,83 @@ if(TARGET physplan_physics)
 endif()
 # -- end 04_push_world --
 
+# -- 05_est, 06_kpiece, 07_syclop (tutorials engineer: the planners EST, KPIECE, SyCLoP) --
+physplan_add_tutorial(05_est LIBS physplan::planners
+  CHECKPOINT [[status: exact after [0-9]+ iterations: [0-9]+ milestones in [0-9]+ cells]]
+             [[replay: reaches the goal]]
+             [[cell probabilities sum to 1\.000000]]
+             [[a sparse milestone is drawn ([3-9]|[1-9][0-9])\.[0-9]x as often as a dense one]]
+             [[each of the [0-9]+ cells drawn as often as its probability predicts: yes]]
+             [[wrote 05_est\.svg]])
+
+physplan_add_tutorial(06_kpiece LIBS physplan::planners
+  CHECKPOINT [[status: exact after [0-9]+ iterations, replay: reaches the goal]]
+             [[cut at cell boundaries into [0-9]+ motions, in [0-9]+ cells: [1-9][0-9]* interior, [1-9][0-9]* exterior$]]
+             [[border fraction in effect: exterior won [0-9]+ of [0-9]+ choices \((7[5-9]|8[0-9])\.]]
+             [[importance = \(1 \+ log I\) \* score / \(C \* S \* \(N \+ 1\)\) in every cell: yes]]
+             [[^E1 \([ 0-9]+, [ 0-9]+\)  exterior]]
+             [[^I1 \([ 0-9]+, [ 0-9]+\)  interior]]
+             [[wrote 06_kpiece\.svg]])
+
+physplan_add_tutorial(07_syclop LIBS physplan::planners
+  CHECKPOINT [[^lead 1, iteration +1: \(1,1\)]]
+             [[status: exact after [0-9]+ iterations, [0-9]+ nodes, replay: reaches the goal]]
+             [[10 x 10 regions, free volume from 6400 validity checks: 87 free, 13 blocked]]
+             [[^the current lead, [0-9]+ regions: \(1,1\)( \([0-9],[0-9]\))+$]]
+             [[a chain of adjacent regions from the start's region \(1,1\) to a goal region: yes]]
+             [[wrote 07_syclop\.svg]])
+# -- end 05_est, 06_kpiece, 07_syclop --
+
 # -- 08_contacts, 09_rules, 10_metrics (tutorials engineer: contacts, rules, metrics) --
 if(TARGET physplan_physics)
-  find_package(fcl REQUIRED)  # 08 calls FCL once itself, to compare with the contact layer
+  find_package(fcl REQUIRED)  # 08 calls FCL itself once, to compare with the contact layer
   physplan_add_tutorial(08_contacts LIBS physplan::physics fcl
-    CHECKPOINT [[wrote 08_contacts\.svg]])
+    CHECKPOINT [[robot -> cube   point \( -9\.75,   0\.00, 10\.00\)  normal \( 1\.00,  0\.00,  0\.00\)  depth 0\.50]]
+               [[robot -> cube   point \(  9\.82,   9\.82, 10\.00\)  normal \(-0\.71, -0\.71,  0\.00\)  depth 0\.50]]
+               [[robot -> wall   point \(-40\.00,  45\.25, 10\.00\)  normal \( 0\.00,  1\.00,  0\.00\)  depth 0\.50]]
+               [[the resting cube stands on 4 floor contacts]]
+               [[FCL's box-halfspace test, the cube 0\.1 into the floor: 1 contact]]
+               [[closed form: slides 0\.545 units, stays flat]]
+               [[on 4 corners: +slid 0\.545 units, tilted up to 0\.0 deg, centre height 10\.000 to 10\.000]]
+               [[wrote 08_contacts\.svg]])
+endif()
+if(TARGET physplan_knowledge)
+  physplan_add_tutorial(09_rules LIBS physplan::knowledge physplan::planners
+    CHECKPOINT [[door: constrained, pushable along \(0\.00, 1\.00\) in the world, from 2 faces]]
+               [[push on the door's north face: allowed]]
+               [[push on the door's west face: rejected by axis-only: the robot pushes 'door' on a side face]]
+               [[rrt with the paper's rules, seed 46: exact after [0-9]+ iterations]]
+               [[replay with the paper's rules: reaches the goal, [0-9]+ steps checked, no rule broken]]
+               [[the first solution breaks cubes-out-of-goal in segment [0-9]+ of [0-9]+: 'cube1' entered the goal region]]
+               [[rrt with your rule too, seed 46: exact after [0-9]+ iterations]]
+               [[^cubes-out-of-goal rejected [1-9][0-9]* of [0-9]+ steps$]]
+               [[replay with all 5 rules: reaches the goal, [0-9]+ steps checked, no rule broken]]
+               [[wrote 09_rules\.svg]])
+  target_compile_definitions(tutorial_09_rules PRIVATE
+    PHYSPLAN_SCENE_DIR="${PROJECT_SOURCE_DIR}/bench/scenes")
+endif()
+if(TARGET physplan_metrics AND TARGET physplan_physics)
+  physplan_add_tutorial(10_metrics LIBS physplan::metrics physplan::physics physplan::planners
+    CHECKPOINT [[point mass, open field, rrt seed 3: exact after [0-9]+ iterations]]
+               [[paper_a, rrt seed 1: exact after [0-9]+ iterations]]
+               [[path length 0\.500000 m, closed form 0\.500000 m]]
+               [[action 0\.500000 N s m, closed form 0\.500000 N s m]]
+               [[power 0\.500000 N m/s, closed form 0\.500000 N m/s]]
+               [[smoothness 0\.000000 m\^2/s\^5, closed form 0]]
+               [[^rrt solved 10 of 10]]
+               [[^kpiece solved 10 of 10]]
+               [[^iterations .* U = [ 0-9.]+, p = [01]\.[0-9]+ \(exact\)$]]
+               [[^duration \[s\] .* U = [ 0-9.]+, p = 0\.0[0-4][0-9]* \(normal approximation\)$]]
+               [[^action \[N s m\] .* U = [ 0-9.]+, p = [01]\.[0-9]+ \(exact\)$]]
+               [[wrote 10_metrics\.svg]])
+  target_compile_definitions(tutorial_10_metrics PRIVATE
+    PHYSPLAN_SCENE_DIR="${PROJECT_SOURCE_DIR}/bench/scenes")
 endif()
 # -- end 08_contacts, 09_rules, 10_metrics --
+
+# -- 11_benchmarking, 12_microbenchmarking, 13_own_planner (tutorials engineer: benchmarks, own planner) --
+if(TARGET physplan_bench_lib)
+  physplan_add_tutorial(11_benchmarking LIBS physplan_bench_lib
+    CHECKPOINT [[wrote bench-out/figure_success\.svg]])
+endif()
+# -- end 11_benchmarking, 12_microbenchmarking, 13_own_planner --

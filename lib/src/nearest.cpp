@@ -53,40 +53,42 @@ void KdTreeNearest::add(StateView key, Index id) {
   ++size_;
   if (static_cast<int>(buffer_ids_.size()) < kBufferSize) return;
 
-  // Carry: the buffer and levels 0..j-1 (all full) become level j.
+  // Carry: the buffer and levels 0..j-1 (all full) become level j. Every vector keeps its
+  // capacity, and level i always holds the same number of keys, so once each level has been
+  // filled once, adding allocates nothing.
   std::size_t j = 0;
   while (j < levels_.size() && !levels_[j].empty()) ++j;
   if (j == levels_.size()) levels_.emplace_back();
-  std::vector<Real> keys = std::move(buffer_keys_);
-  std::vector<Index> ids = std::move(buffer_ids_);
+  merge_keys_.assign(buffer_keys_.begin(), buffer_keys_.end());
+  merge_ids_.assign(buffer_ids_.begin(), buffer_ids_.end());
   for (std::size_t i = 0; i < j; ++i) {
-    keys.insert(keys.end(), levels_[i].keys.begin(), levels_[i].keys.end());
-    ids.insert(ids.end(), levels_[i].ids.begin(), levels_[i].ids.end());
-    levels_[i] = StaticTree{};
+    StaticTree& level = levels_[i];
+    merge_keys_.insert(merge_keys_.end(), level.keys.begin(), level.keys.end());
+    merge_ids_.insert(merge_ids_.end(), level.ids.begin(), level.ids.end());
+    level.keys.clear();
+    level.ids.clear();
+    level.split_axis.clear();
   }
-  build(levels_[j], keys, ids);
+  build(levels_[j]);
   buffer_keys_.clear();
   buffer_ids_.clear();
-  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize) * static_cast<std::size_t>(dim_));
-  buffer_ids_.reserve(kBufferSize);
 }
 
-void KdTreeNearest::build(StaticTree& tree, std::vector<Real>& keys,
-                          std::vector<Index>& ids) const {
-  const auto n = static_cast<int>(ids.size());
+void KdTreeNearest::build(StaticTree& tree) {
+  const auto n = static_cast<int>(merge_ids_.size());
   const auto dim = static_cast<std::size_t>(dim_);
-  std::vector<Index> order(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  order_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order_[static_cast<std::size_t>(i)] = i;
   tree.split_axis.assign(static_cast<std::size_t>(n), 0);
-  build_range(tree, order, keys, 0, n);
+  build_range(tree, order_, merge_keys_, 0, n);
   // Lay keys and ids out in the tree's order.
-  tree.keys.resize(keys.size());
-  tree.ids.resize(ids.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const auto src = static_cast<std::size_t>(order[i]);
-    std::copy_n(keys.begin() + static_cast<std::ptrdiff_t>(src * dim), dim,
+  tree.keys.resize(merge_keys_.size());
+  tree.ids.resize(merge_ids_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const auto src = static_cast<std::size_t>(order_[i]);
+    std::copy_n(merge_keys_.begin() + static_cast<std::ptrdiff_t>(src * dim), dim,
                 tree.keys.begin() + static_cast<std::ptrdiff_t>(i * dim));
-    tree.ids[i] = ids[src];
+    tree.ids[i] = merge_ids_[src];
   }
 }
 
@@ -177,7 +179,11 @@ Index KdTreeNearest::nearest(StateView query) const {
 void KdTreeNearest::clear() {
   buffer_keys_.clear();
   buffer_ids_.clear();
-  levels_.clear();
+  for (StaticTree& level : levels_) {  // keep the capacity for the next growth
+    level.keys.clear();
+    level.ids.clear();
+    level.split_axis.clear();
+  }
   size_ = 0;
 }
 

@@ -26,8 +26,14 @@ Planner::Planner(const Problem& problem, std::uint64_t seed)
 }
 
 StepOutcome Planner::step() {
-  if (solved_) return StepOutcome::kSolved;
   const auto t0 = Clock::now();
+  const StepOutcome outcome = step_untimed();
+  counters_.total_seconds += seconds_since(t0);
+  return outcome;
+}
+
+StepOutcome Planner::step_untimed() {
+  if (solved_) return StepOutcome::kSolved;
   if (!is_set_up_) {
     start_valid_ = problem_.state_space->within_bounds(problem_.start) &&
                    problem_.propagator->is_valid(problem_.start);
@@ -38,7 +44,6 @@ StepOutcome Planner::step() {
   const StepOutcome outcome = iterate();
   ++counters_.iterations;
   if (outcome == StepOutcome::kSolved) solved_ = true;
-  counters_.total_seconds += seconds_since(t0);
   return solved_ ? StepOutcome::kSolved : StepOutcome::kContinue;
 }
 
@@ -47,11 +52,17 @@ PlannerResult Planner::solve(const Budget& budget) {
   check(budget.max_seconds >= 0.0, "Budget.max_seconds: expected >= 0 (0 = no limit)");
   check(budget.max_iterations > 0 || budget.max_seconds > 0.0,
         "Budget: set max_iterations or max_seconds (or both); an empty budget never ends");
+  // One clock read per iteration serves both the time budget and the counters.
   const auto t0 = Clock::now();
+  auto last = t0;
   for (std::int64_t i = 0; budget.max_iterations == 0 || i < budget.max_iterations; ++i) {
-    if (step() == StepOutcome::kSolved) break;
-    if (!start_valid_) break;
-    if (budget.max_seconds > 0.0 && seconds_since(t0) >= budget.max_seconds) break;
+    const StepOutcome outcome = step_untimed();
+    const auto now = Clock::now();
+    counters_.total_seconds += std::chrono::duration<double>(now - last).count();
+    last = now;
+    if (outcome == StepOutcome::kSolved || !start_valid_) break;
+    if (budget.max_seconds > 0.0 && std::chrono::duration<double>(now - t0).count() >= budget.max_seconds)
+      break;
   }
   return result();
 }

@@ -67,7 +67,8 @@ class KdTreeNearest final : public NearestNeighbors {
   static constexpr int kLeafSize = 8;     // below this a scan beats descending
   static constexpr int kBufferSize = 32;  // new keys wait in a scanned buffer until it is full
 
-  void build(StaticTree& tree, std::vector<Real>& keys, std::vector<Index>& ids) const;
+  // Builds `tree` from merge_keys_ / merge_ids_.
+  void build(StaticTree& tree);
   void build_range(StaticTree& tree, std::vector<Index>& order, const std::vector<Real>& keys,
                    int lo, int hi) const;
   void search(const StaticTree& tree, const Real* query, int lo, int hi, Real& best_d2,
@@ -78,6 +79,10 @@ class KdTreeNearest final : public NearestNeighbors {
   std::vector<Real> buffer_keys_;
   std::vector<Index> buffer_ids_;
   std::vector<StaticTree> levels_;  // levels_[i] holds 0 or kBufferSize * 2^i keys
+  // Scratch space of a carry, kept between carries so that adding does not allocate.
+  std::vector<Real> merge_keys_;
+  std::vector<Index> merge_ids_;
+  std::vector<Index> order_;
 };
 
 enum class NearestKind { kLinear, kKdTree };

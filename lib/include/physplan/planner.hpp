@@ -107,6 +107,8 @@ class Planner {
   Counters counters_;
 
  private:
+  StepOutcome step_untimed();  // step() without its clock reads (solve() times the loop)
+
   bool is_set_up_ = false;
   bool start_valid_ = true;
   bool solved_ = false;

@@ -13,8 +13,11 @@
 //               step: j_k = (p_k - 3 p_{k-1} + 3 p_{k-2} - p_{k-3}) / dt^3, summed as
 //               S = sum_k |j_k|^2 dt over every k where the four positions exist. Where the
 //               force switches, the true jerk is impulsive (a Dirac); the finite difference
-//               turns each switch into spikes of about |delta f| / (m dt), so S grows with the
-//               number and size of force switches, and scales as 1/dt. Compare S only at one dt.
+//               turns each switch of size delta a = |delta f| / m into spikes that add about
+//               delta a^2 / dt to S (delta a^2 / (2 dt) under the point mass's exact integrator,
+//               which spreads it over two windows; delta a^2 / dt under ODE's semi-implicit
+//               Euler, one window). So S grows with the number and size of force switches and
+//               scales as 1/dt: compare S only at one dt.
 //   also        duration [s], robot path length [L], number of segments.
 #pragma once
 

@@ -36,7 +36,8 @@ inline constexpr double kFloorMargin = 1e-3;
 
 struct Contact {
   int a = kRobotId;          // never the floor
-  int b = kFloorId;          // a body index, or kFloorId; for two bodies a < b, the robot first
+  int b = kFloorId;          // a fixed body, a movable body later in slot order, or kFloorId
+                             // (a is the robot or a movable body: the one that moves)
   Eigen::Vector3d position;  // world frame
   Eigen::Vector3d normal;    // unit, pointing from a towards b (FCL's convention)
   double depth = 0.0;        // penetration, >= 0
