@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Nearest-neighbour query and insertion: LinearNearest (the O(n) reference) against
+// KdTreeNearest (Bentley-Saxe static k-d trees), over tree sizes from 1k to 131k keys, for keys
+// of dimension 2 (the push world's robot x, y) and 4 (the point mass).
+//
+//   NearestQuery/<kind>/d<dim>/n:<n>   one query against n keys (x_rand in RRT's step 2)
+//   NearestInsert/<kind>/d<dim>/n:<n>  n insertions into an empty structure (a tree growing
+//                                      from its root); per_insert is the amortised cost of one,
+//                                      allocs the heap allocations per insertion
+//
+// Keys are uniform in the sampling box (inputs.hpp), built before the timed loop. The _BigO
+// rows fit the times against n: O(n) for the scan, O(log n) a query for the k-d tree.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "heap_counter.hpp"
+#include "inputs.hpp"
+#include "physplan/nearest.hpp"
+
+namespace {
+
+using physplan::Index;
+using physplan::NearestKind;
+using physplan::Real;
+using physplan::bench::key_at;
+using physplan::bench::random_keys;
+
+constexpr std::int64_t kQueryCount = 4096;  // distinct queries, cycled (a power of two)
+
+template <NearestKind kKind, int kDim>
+void BM_NearestQuery(benchmark::State& state) {
+  const std::int64_t n = state.range(0);
+  const std::vector<Real> keys = random_keys(n, kDim, 1);
+  const std::vector<Real> queries = random_keys(kQueryCount, kDim, 2);
+  const auto nn = physplan::make_nearest(kKind, kDim);
+  for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+
+  std::int64_t q = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(nn->nearest(key_at(queries, q, kDim)));
+    q = (q + 1) & (kQueryCount - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetComplexityN(n);
+}
+
+template <NearestKind kKind, int kDim>
+void BM_NearestInsert(benchmark::State& state) {
+  const std::int64_t n = state.range(0);
+  const std::vector<Real> keys = random_keys(n, kDim, 1);
+
+  for (auto _ : state) {
+    const auto nn = physplan::make_nearest(kKind, kDim);
+    for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+    benchmark::DoNotOptimize(nn->size());
+    benchmark::ClobberMemory();
+  }
+  // Allocations per insertion, counted on one more build outside the timed loop.
+  const auto before = physplan::bench::heap_counts();
+  {
+    const auto nn = physplan::make_nearest(kKind, kDim);
+    for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+  }
+  state.counters["allocs"] =
+      static_cast<double>(physplan::bench::heap_counts().allocations - before.allocations) /
+      static_cast<double>(n);
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["per_insert"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+  state.SetComplexityN(n);
+}
+
+// Range(1 << 10, 1 << 17) with multiplier 4, plus 10k and 100k so that those figures can be read
+// directly; listed in increasing order so the output reads top to bottom.
+void sizes(benchmark::internal::Benchmark* b) {
+  b->ArgName("n");
+  for (std::int64_t n : {1 << 10, 1 << 12, 10000, 1 << 14, 1 << 16, 100000, 1 << 17}) b->Arg(n);
+}
+
+}  // namespace
+
+BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kLinear, 2)
+    ->Name("NearestQuery/linear/d2")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oN);
+BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kKdTree, 2)
+    ->Name("NearestQuery/kdtree/d2")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oLogN);
+BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kLinear, 4)
+    ->Name("NearestQuery/linear/d4")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oN);
+BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kKdTree, 4)
+    ->Name("NearestQuery/kdtree/d4")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oLogN);
+
+BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kLinear, 2)
+    ->Name("NearestInsert/linear/d2")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oN);
+BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kKdTree, 2)
+    ->Name("NearestInsert/kdtree/d2")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oNLogN);
+BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kLinear, 4)
+    ->Name("NearestInsert/linear/d4")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oN);
+BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kKdTree, 4)
+    ->Name("NearestInsert/kdtree/d4")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oNLogN);

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Prints the figures tables of bench/README.md from physplan-micro JSON results.
+
+    python3 bench/micro/figures.py run1.json [run2.json ...]
+
+Every figure is the median over all the runs of a benchmark in all the files (its repetitions,
+and the files together), so two runs at different times can be pooled. Times are CPU times (the
+machine may be shared); rates are the counters Google Benchmark computed from CPU time. Python's
+standard library only.
+"""
+import json
+import statistics
+import sys
+
+
+def load(paths):
+    context, runs = {}, {}
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        context = context or data.get("context", {})
+        for b in data["benchmarks"]:
+            if b.get("run_type") == "aggregate":
+                continue  # recomputed below from the runs themselves
+            runs.setdefault(b.get("run_name", b["name"]), []).append(b)
+    medians = {}
+    for name, entries in runs.items():
+        m = dict(entries[0])
+        for key, value in entries[0].items():
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                m[key] = statistics.median(e[key] for e in entries if key in e)
+        m["runs"] = len(entries)
+        medians[name] = m
+    return context, medians
+
+
+def ns(entry, key="cpu_time"):
+    """A time of `entry` in ns: a counter in seconds (key != cpu_time) or the CPU time."""
+    if key != "cpu_time":
+        return entry[key] * 1e9
+    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[entry["time_unit"]]
+    return entry["cpu_time"] * scale
+
+
+def fmt_ns(value):
+    if value >= 1e6:
+        return f"{value / 1e6:.2f} ms"
+    if value >= 1e3:
+        return f"{value / 1e3:.2f} µs"
+    return f"{value:.1f} ns"
+
+
+def main(paths):
+    context, r = load(paths)
+    get = r.get
+    runs = sorted({e["runs"] for e in r.values()})
+    print(f"<!-- {' '.join(paths)}: first run {context.get('date', '?')}, "
+          f"{context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz, "
+          f"malloc: {context.get('malloc', '?')}; medians of {'/'.join(map(str, runs))} runs -->\n")
+
+    print("| nearest neighbours | n | query, linear | query, k-d tree | speed-up | "
+          "insert, linear | insert, k-d tree |")
+    print("|---|---|---|---|---|---|---|")
+    for dim in (2, 4):
+        for n in (10000, 100000):
+            q_lin = get(f"NearestQuery/linear/d{dim}/n:{n}")
+            q_kd = get(f"NearestQuery/kdtree/d{dim}/n:{n}")
+            i_lin = get(f"NearestInsert/linear/d{dim}/n:{n}")
+            i_kd = get(f"NearestInsert/kdtree/d{dim}/n:{n}")
+            if not (q_lin and q_kd and i_lin and i_kd):
+                continue
+            print(f"| dim {dim} | {n // 1000}k | {fmt_ns(ns(q_lin))} | {fmt_ns(ns(q_kd))} | "
+                  f"{ns(q_lin) / ns(q_kd):.0f} x | {fmt_ns(ns(i_lin, 'per_insert'))} | "
+                  f"{fmt_ns(ns(i_kd, 'per_insert'))} ({i_kd.get('allocs', float('nan')):.2f} allocs) |")
+
+    print("\n| point mass | open_field | narrow_passage |")
+    print("|---|---|---|")
+    for steps in (1, 10):
+        cells = [get(f"PointMassPropagate/{s}/steps:{steps}") for s in ("open_field", "narrow_passage")]
+        if all(cells):
+            print(f"| propagate, {steps}-step call: time per step | "
+                  + " | ".join(fmt_ns(ns(c, "per_step")) for c in cells) + " |")
+    clock = get("PlannerClock/steady_clock_now")
+    if clock:
+        print(f"| (steady_clock::now(), read 4 times per planner iteration) | "
+              f"{fmt_ns(ns(clock))} | |")
+
+    print("\n| RRT on the point mass | iterations/s | time/iteration | iterations (mean) | "
+          "nodes | solved | outside propagation | allocations/step |")
+    print("|---|---|---|---|---|---|---|---|")
+    for scene in ("open_field", "narrow_passage"):
+        for nearest in ("kdtree", "linear"):
+            e = get(f"RrtSolve/{scene}/{nearest}")
+            if e:
+                print(f"| solve, {scene}, {nearest}, seeds 1-8 | {e['iter/s'] / 1e6:.2f} M | "
+                      f"{fmt_ns(ns(e, 'per_iter'))} | {e['iters']:.0f} | {e['nodes']:.0f} | "
+                      f"{e['solved']:.0%} | {e['outside_prop']:.0%} | |")
+        for nodes in (10000, 100000):
+            e = get(f"RrtStep/{scene}/nodes:{nodes}/iterations:{nodes // 10}")
+            if e:
+                print(f"| step(), {scene}, tree of {nodes // 1000}k | {e['iter/s'] / 1e3:.0f} k | "
+                      f"{fmt_ns(1e9 / e['iter/s'])} | | {e['nodes_end']:.0f} at the end | | "
+                      f"{e['outside_prop']:.0%} | {e['allocs']:.2f} |")
+
+    print("\n| memory per node, grown without reserve (as Rrt grows) | state | Tree::bytes_per_node | "
+          "tree, heap | k-d key copy | k-d tree, heap | heap above the state |")
+    print("|---|---|---|---|---|---|---|")
+    for label, dim in (("point mass (state 4, key 4)", 4), ("push world (state 70, key 2)", 70)):
+        for n in (10000, 100000):
+            e = get(f"TreeMemory/d{dim}/n:{n}/iterations:1")
+            if e:
+                print(f"| {label}, n = {n // 1000}k | {e['state_B']:.0f} B | {e['tree_B']:.0f} B | "
+                      f"{e['tree_heap_B']:.0f} B | {e['kd_B']:.0f} B | {e['kd_heap_B']:.0f} B | "
+                      f"{e['over_state_B']:.0f} B |")
+
+    print("\n| tree | state dim 4 | state dim 70 |")
+    print("|---|---|---|")
+    rows = [
+        ("tree add, n = 100k, no reserve", "TreeAdd/d4/n:100000", "TreeAdd/d70/n:100000", "per_add"),
+        ("tree add, n = 100k, reserved", "TreeAdd/d4/reserved/n:100000",
+         "TreeAdd/d70/reserved/n:100000", "per_add"),
+        ("path_to, 64 segments (per segment)", "TreePathTo/d4/segments:64",
+         "TreePathTo/d70/segments:64", "per_segment"),
+    ]
+    for label, a, b, key in rows:
+        if get(a) and get(b):
+            print(f"| {label} | {fmt_ns(ns(get(a), key))} | {fmt_ns(ns(get(b), key))} |")
+    print("\n| grid, 4096 occupied cells | dim 2 | dim 4 |")
+    print("|---|---|---|")
+    for label, name, key in (("locate + find", "GridLocateFind", "cpu_time"),
+                             ("add, new cell", "GridAdd/new", "per_add"),
+                             ("add, existing cell", "GridAdd/existing", "cpu_time")):
+        a, b = get(f"{name}/d2/cells:4096"), get(f"{name}/d4/cells:4096")
+        if a and b:
+            print(f"| {label} | {fmt_ns(ns(a, key))} | {fmt_ns(ns(b, key))} |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit("usage: figures.py physplan-micro.json [more.json ...]")
+    main(sys.argv[1:])
