@@ -3,7 +3,9 @@
 # Installs what physplan needs to build, test, check and benchmark on Debian 12 (bookworm).
 # Idempotent: asks dpkg which packages are missing and runs apt-get only for those, so a second
 # run on a ready machine changes nothing and needs no network. Never asks a question.
-#   bash scripts/install-deps.sh
+#   bash scripts/install-deps.sh              # everything to build, test and benchmark
+#   bash scripts/install-deps.sh --with-ompl   # also OMPL's ompl_benchmark_statistics (~140 MB),
+#                                              # which turns physplan-bench's logs into a database
 set -euo pipefail
 
 packages=(
@@ -13,7 +15,11 @@ packages=(
   libbenchmark-dev libbenchmark-tools                        # bench/ (compare.py)
   libcli11-dev nlohmann-json3-dev libfmt-dev                 # tools and tutorials
   clang-format clang-tidy                                    # scripts/check-format.sh, run-clang-tidy.sh
+  python3-numpy python3-scipy                                # bench/compare.sh (Google's compare.py)
 )
+if [[ "${1:-}" == "--with-ompl" ]]; then
+  packages+=(ompl-demos sqlite3)   # ompl_benchmark_statistics; the check in tests/bench (ctest -L ompl)
+fi
 
 missing=()
 for package in "${packages[@]}"; do
