@@ -9,6 +9,7 @@ Tree::Tree(int state_dimension, int control_dimension)
     : state_dim_(state_dimension), control_dim_(control_dimension) {
   check(state_dimension > 0, "Tree: expected a positive state dimension");
   check(control_dimension > 0, "Tree: expected a positive control dimension");
+  reserve(kInitialCapacity);
 }
 
 Index Tree::add_root(StateView x) {

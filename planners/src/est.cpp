@@ -18,9 +18,6 @@ void EstSettings::validate() const {
 }
 
 namespace {
-// Room for this many milestones is reserved up front. Only address space: pages are touched as
-// the tree grows, so the tree never copies itself (nor faults in a copy) below this size.
-constexpr Index kReservedMilestones = 1 << 15;
 
 const EstSettings& validated(const EstSettings& s) {
   s.validate();
@@ -59,7 +56,6 @@ Est::Est(const Problem& problem, const EstSettings& settings)
 }
 
 void Est::setup() {
-  tree_.reserve(kReservedMilestones);
   add_milestone(kNoIndex, problem_.start, u_, 0);
 }
 

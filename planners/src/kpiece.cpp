@@ -10,9 +10,6 @@ namespace physplan {
 namespace {
 // Added to goal distances before dividing by them (OMPL's value): a cell in the goal stays finite.
 constexpr Real kGoalDistanceOffset = 1e-3;
-// Room for this many motions is reserved up front. Only address space: pages are touched as the
-// tree grows, so the tree never copies itself (nor faults in a copy) below this size.
-constexpr Index kReservedMotions = 1 << 15;
 // A goal-biased motion goes back among the close samples this much farther than the average of
 // the nearest and the farthest, so that the others get their turn (OMPL's value).
 constexpr Real kCloseSampleInflation = 1.1;
@@ -84,7 +81,6 @@ Kpiece::Kpiece(const Problem& problem, const KpieceSettings& settings)
 }
 
 void Kpiece::setup() {
-  tree_.reserve(kReservedMotions);
   iteration_ = 1;
   add_motion(kNoIndex, problem_.start, 0, 0);
 }

@@ -13,6 +13,11 @@ namespace physplan {
 
 class Tree {
  public:
+  // Room for this many nodes is reserved at construction. It is only address space (pages are
+  // touched as the tree grows), and it spares a growing tree the copies, and the page faults of
+  // each copy, of vector doubling below this size.
+  static constexpr Index kInitialCapacity = 1 << 15;
+
   Tree(int state_dimension, int control_dimension);
 
   Index add_root(StateView x);
