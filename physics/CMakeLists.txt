@@ -17,3 +17,6 @@ physplan_add_module(physics SOURCES
   PUBLIC_DEPS physplan_core Eigen3::Eigen PkgConfig::ODE
   PRIVATE_DEPS fcl yaml-cpp
 )
+if(PHYSPLAN_FUZZ)  # libFuzzer targets (the fuzz preset)
+  add_subdirectory(fuzz)
+endif()

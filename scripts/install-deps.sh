@@ -6,6 +6,7 @@
 #   bash scripts/install-deps.sh              # everything to build, test and benchmark
 #   bash scripts/install-deps.sh --with-ompl   # also OMPL's ompl_benchmark_statistics (~140 MB),
 #                                              # which turns physplan-bench's logs into a database
+#   bash scripts/install-deps.sh --with-fuzz   # also clang and libFuzzer, for the fuzz preset
 set -euo pipefail
 
 packages=(
@@ -17,9 +18,13 @@ packages=(
   clang-format clang-tidy                                    # scripts/check-format.sh, run-clang-tidy.sh
   python3-numpy python3-scipy                                # bench/compare.sh (Google's compare.py)
 )
-if [[ "${1:-}" == "--with-ompl" ]]; then
-  packages+=(ompl-demos sqlite3)   # ompl_benchmark_statistics; the check in tests/bench (ctest -L ompl)
-fi
+for option in "$@"; do
+  case "$option" in
+    --with-ompl) packages+=(ompl-demos sqlite3) ;;   # ompl_benchmark_statistics (tests/bench checks our logs with it)
+    --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;  # physics/fuzz (cmake --preset fuzz)
+    *) echo "install-deps: unknown option '$option'; expected --with-ompl or --with-fuzz" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for package in "${packages[@]}"; do

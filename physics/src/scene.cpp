@@ -44,7 +44,7 @@ class Reader {
 
   [[noreturn]] void fail(int line, const std::string& field, const std::string& what) const {
     std::ostringstream out;
-    out << source_ << ':' << line << ": " << field << ": " << what;
+    out << source_ << ':' << line << ": " << (field.empty() ? "(document)" : field) << ": " << what;
     throw SceneError(out.str());
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
@@ -455,6 +455,10 @@ void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_l
   const WorldSpec& w = scene.world;
   // The propagation step is a whole number of ODE steps.
   const double ratio = scene.planning.propagation_step / w.ode_step;
+  if (!(ratio <= std::numeric_limits<int>::max()))  // also infinity (1e300 / 1e-300)
+    r.fail(1, "planning.propagation_step",
+           "expected at most " + std::to_string(std::numeric_limits<int>::max()) +
+               " steps of world.ode_step (" + format_number(w.ode_step) + ")");
   if (ratio < 1.0 - kStepRatioTolerance ||
       std::fabs(ratio - std::round(ratio)) > kStepRatioTolerance * ratio)
     r.fail(1, "planning.propagation_step",

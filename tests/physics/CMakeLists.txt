@@ -15,3 +15,8 @@ if(TARGET physplan_planners)
   target_compile_definitions(test_physics_rrt PRIVATE
     PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
 endif()
+
+# The fuzzer's seed corpus (physics/fuzz/corpus), replayed without libFuzzer.
+physplan_add_test(test_scene_corpus SOURCES test_scene_corpus.cpp LIBS physplan::physics)
+target_compile_definitions(test_scene_corpus PRIVATE
+  PHYSPLAN_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../physics/fuzz/corpus")

@@ -1,0 +1,17 @@
+# Malformed on purpose: a body outside the state bounds.
+# expect-field: bodies[box1].pose
+length_unit: mm
+robot:
+  radius: 10
+  mass: 1
+  start: [-50, 0]
+goal:
+  position: [50, 0]
+  radius: 10
+bodies:
+  - name: box1
+    shape: box
+    size: [20, 20, 20]
+    pose: [170, 50, 0]
+    mass: 0.5
+    category: free

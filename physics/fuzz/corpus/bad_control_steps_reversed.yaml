@@ -1,0 +1,19 @@
+# Malformed on purpose: control steps with min > max.
+# expect-field: planning.control_steps
+length_unit: mm
+robot:
+  radius: 10
+  mass: 1
+  start: [-50, 0]
+goal:
+  position: [50, 0]
+  radius: 10
+bodies:
+  - name: box1
+    shape: box
+    size: [20, 20, 20]
+    pose: [0, 50, 0]
+    mass: 0.5
+    category: free
+planning:
+  control_steps: [50, 10]

@@ -1,0 +1,7 @@
+length_unit:
+robot:
+  radius:
+  mass:
+  start:
+goal:
+bodies:

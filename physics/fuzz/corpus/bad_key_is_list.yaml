@@ -1,0 +1,2 @@
+[a, b]: 1
+length_unit: mm

@@ -1,0 +1,2 @@
+- length_unit: mm
+- robot: 1

@@ -1,0 +1,1 @@
+length_unit: *nowhere

@@ -1,0 +1,17 @@
+# Malformed on purpose: a typo in a field name (masss).
+# expect-field: bodies[box1].masss
+length_unit: mm
+robot:
+  radius: 10
+  mass: 1
+  start: [-50, 0]
+goal:
+  position: [50, 0]
+  radius: 10
+bodies:
+  - name: box1
+    shape: box
+    size: [20, 20, 20]
+    pose: [0, 50, 0]
+    category: free
+    masss: 0.5

@@ -1,0 +1,18 @@
+# Malformed on purpose: a top-level section physplan does not know.
+# expect-field: obstacles
+length_unit: mm
+robot:
+  radius: 10
+  mass: 1
+  start: [-50, 0]
+goal:
+  position: [50, 0]
+  radius: 10
+obstacles: []
+bodies:
+  - name: box1
+    shape: box
+    size: [20, 20, 20]
+    pose: [0, 50, 0]
+    mass: 0.5
+    category: free

@@ -1,0 +1,17 @@
+# Malformed on purpose: a shape physplan does not know.
+# expect-field: bodies[box1].shape
+length_unit: mm
+robot:
+  radius: 10
+  mass: 1
+  start: [-50, 0]
+goal:
+  position: [50, 0]
+  radius: 10
+bodies:
+  - name: box1
+    shape: cylinder
+    size: [20, 20, 20]
+    pose: [0, 50, 0]
+    mass: 0.5
+    category: free

@@ -1,0 +1,65 @@
+# Scene (a) of Muhayyuddin, Akbari and Rosell, "Physics-based motion planning: evaluation
+# criteria and benchmarking" (ROBOT 2015): the simple scene. A robot sphere, three free cubes,
+# two fixed walls in a closed room. A collision-free path exists (tests/physics proves it).
+# Geometry from the Kautham Project's 2016 benchmark files (BenchmarkingScene1), see
+# ../shared/reference/paper-setup.md; the schema is documented in README.md beside this file.
+length_unit: mm   # nominal millimetres, as Kautham's models; ODE runs on the same numbers
+description: "paper scene (a): free cubes and fixed walls; a free path exists"
+
+world:
+  gravity: [0, 0, -9.8]        # units/s^2 (ODE sees the numbers as they are)
+  ode_step: 0.07               # s; equal to the propagation step, as in Kautham
+  solver: step                 # dWorldStep: exact and deterministic (see physics/README.md)
+  solver_iterations: 20        # only used by quick_step (Kautham's dWorldQuickStep setting)
+  erp: 0.8                     # Kautham's world ERP and CFM
+  cfm: 1.0e-5
+  contact:
+    # Stiff contacts (Kautham used soft ERP 0.5, CFM 0.3: bodies sank into each other).
+    soft_erp: 0.8
+    soft_cfm: 1.0e-6
+    max_contacts_per_pair: 4
+  friction:
+    # Coulomb friction. Kautham used a constant force limit of about 0.7 N between bodies; a
+    # 0.5 kg cube with mu 0.15 resists 0.5 * 9.8 * 0.15 = 0.74 N, the same size. The robot slides
+    # on the floor without friction, as in Kautham.
+    default: 0.15
+    pairs:
+      - {between: [robot, floor], mu: 0.0}
+
+robot:
+  shape: sphere
+  radius: 10                   # Kautham's files use 7 to 11; physplan uses 10
+  mass: 1                      # kg
+  start: [-84.24, 97.24]
+
+goal:
+  position: [92.04, -100.1]
+  radius: 10                   # the robot's centre within this distance (Kautham: 0.5 + a
+                               # velocity penalty, unreachable in practice)
+
+bodies:
+  # The room: four fixed walls around [-150, 150]^2.
+  - {name: room_south, shape: box, size: [300, 2, 50], pose: [0, -150, 0], category: fixed}
+  - {name: room_north, shape: box, size: [300, 2, 50], pose: [0, 150, 0], category: fixed}
+  - {name: room_west, shape: box, size: [2, 300, 50], pose: [-150, 0, 0], category: fixed}
+  - {name: room_east, shape: box, size: [2, 300, 50], pose: [150, 0, 0], category: fixed}
+  # Inner walls, 20 high and 30 deep.
+  - {name: wall4, shape: box, size: [200, 30, 20], pose: [-45, 40, 0], category: fixed}    # x -145..55
+  - {name: wall2, shape: box, size: [200, 30, 20], pose: [45, -50, 0], category: fixed}    # x -55..145
+  # Free cubes, pushable in any direction.
+  - {name: cube1, shape: box, size: [20, 20, 20], pose: [20, 100, 0], mass: 0.5, category: free}
+  - {name: cube2, shape: box, size: [20, 20, 20], pose: [100, 60, 0], mass: 0.5, category: free}
+  - {name: cube3, shape: box, size: [20, 20, 20], pose: [-90, -40, 0], mass: 0.5, category: free}
+
+state_bounds:
+  x: [-150, 150]
+  y: [-150, 150]
+  z: [-5, 40]
+  linear_velocity: [-20, 20]   # units/s, per axis
+  angular_velocity: [-20, 20]  # rad/s, per axis
+
+planning:
+  control_bounds: [-10, 10]    # N, per axis (fx, fy)
+  propagation_step: 0.07       # s
+  control_steps: [10, 50]      # a control lasts 10..50 propagation steps (0.7 s to 3.5 s)
+  goal_bias: 0.05
