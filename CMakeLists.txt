@@ -52,11 +52,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/metrics/CMakeLists.txt)
   add_subdirectory(metrics)
 endif()
 
+# The planner contract (physplan::contract): the properties every planner must have, as a
+# library, so that tests/planners and coursework graders built against an installed physplan run
+# the same checks. It lives with the tests it serves but is a module like the others.
+add_subdirectory(tests/contract)
+
 # physplan::physplan brings in every module that exists.
 add_library(physplan INTERFACE)
 add_library(physplan::physplan ALIAS physplan)
 target_link_libraries(physplan INTERFACE physplan_core physplan_planners)
-foreach(module physics knowledge metrics)
+foreach(module physics knowledge metrics contract)
   if(TARGET physplan_${module})
     target_link_libraries(physplan INTERFACE physplan_${module})
   endif()

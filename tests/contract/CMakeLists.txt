@@ -1,0 +1,45 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# contract: the planner contract as a library (physplan::contract), installed with physplan so
+# that coursework graders built against an installed copy run the very checks the project's own
+# test (tests/planners/test_contract.cpp) runs. No GoogleTest here: each property is a function
+# returning a PropertyResult. physplan-grade runs them for a registered planner.
+find_package(nlohmann_json REQUIRED)
+
+physplan_add_module(contract SOURCES
+  src/contract.cpp
+  src/grading.cpp
+  PUBLIC_DEPS physplan_planners
+  PRIVATE_DEPS nlohmann_json::nlohmann_json
+)
+target_compile_definitions(physplan_contract PRIVATE
+  PHYSPLAN_CONTRACT_VERSION="${PROJECT_VERSION}")
+
+add_executable(physplan-grade grade_main.cpp)
+target_link_libraries(physplan-grade PRIVATE physplan::contract)
+physplan_set_warnings(physplan-grade)
+install(TARGETS physplan-grade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# coursework.skeletons_build_and_are_graded_not_done: installs this build tree into a scratch
+# prefix, builds each assignment skeleton of tutorials/coursework against it and checks that its
+# grader says "not yet done" (the skeletons' TODOs are what the students write).
+if(NOT PHYSPLAN_BUILD_TESTS)
+  return()
+endif()
+set(physplan_skeletons ${PROJECT_SOURCE_DIR}/tutorials/coursework/01_est_selection
+                       ${PROJECT_SOURCE_DIR}/tutorials/coursework/03_new_planner)
+if(TARGET physplan_knowledge)  # assignment 02 needs physics and knowledge
+  list(INSERT physplan_skeletons 1 ${PROJECT_SOURCE_DIR}/tutorials/coursework/02_write_a_rule)
+endif()
+add_test(NAME coursework.skeletons_build_and_are_graded_not_done
+  COMMAND ${CMAKE_COMMAND}
+          -DPHYSPLAN_BINARY_DIR=${PROJECT_BINARY_DIR}
+          "-DSKELETONS=${physplan_skeletons}"
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/coursework-work
+          -DCONFIG=$<CONFIG>
+          "-DGENERATOR=${CMAKE_GENERATOR}"
+          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_coursework.cmake)
+set_tests_properties(coursework.skeletons_build_and_are_graded_not_done PROPERTIES
+  LABELS install
+  TIMEOUT 1200)

@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "physplan/contract/contract.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "physplan/replay.hpp"
+#include "physplan/systems/point_mass.hpp"
+
+namespace physplan::contract {
+
+namespace {
+
+using point_mass::PointMassSystem;
+
+constexpr const char* kScenes[] = {"open_field", "narrow_passage"};
+constexpr std::int64_t kShortBudget = 40;  // iterations: far too few to cross the passage
+constexpr int kMaxSteps = 300;             // check_step_equals_solve's step() calls
+constexpr std::size_t kFailuresShown = 3;  // a message lists this many failures, then counts
+
+// Anything streamable, joined: cat("seed ", 3, ": ", 0.5).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::ostringstream out;
+  (out << ... << parts);
+  return out.str();
+}
+
+// The failures found while checking one property.
+class Findings {
+ public:
+  void expect(bool ok, const std::string& failure) {
+    if (!ok) failures_.push_back(failure);
+  }
+  // Passed with `summary` if nothing failed; else failed, listing the first few failures.
+  PropertyResult result(std::string name, std::string summary) const {
+    if (failures_.empty()) return {std::move(name), true, std::move(summary)};
+    std::string message;
+    for (std::size_t i = 0; i < failures_.size() && i < kFailuresShown; ++i)
+      message += (i == 0 ? "" : "; ") + failures_[i];
+    if (failures_.size() > kFailuresShown)
+      message += cat(" (and ", failures_.size() - kFailuresShown, " more)");
+    return {std::move(name), false, std::move(message)};
+  }
+
+ private:
+  std::vector<std::string> failures_;
+};
+
+std::unique_ptr<Planner> make(const PlannerUnderTest& planner, const Problem& problem, int seed) {
+  std::unique_ptr<Planner> p = planner.make(problem, {{"seed", std::to_string(seed)}});
+  check(p != nullptr, "the factory of planner '" + planner.name + "' returned no planner");
+  return p;
+}
+
+bool same_path(const ControlPath& a, const ControlPath& b) {
+  return a.states == b.states && a.controls == b.controls && a.steps == b.steps;
+}
+
+}  // namespace
+
+PlannerUnderTest registered(const std::string& name) {
+  planner_entry(name);  // throws, listing the known planners, if there is none of that name
+  return {name, [name](const Problem& problem, const ParameterMap& settings) {
+            return make_planner(name, problem, settings);
+          }};
+}
+
+PropertyResult guarded(const std::string& name, const std::function<PropertyResult()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return {name, false, cat("threw an exception: ", e.what())};
+  } catch (...) {
+    return {name, false, "threw something that is not a std::exception"};
+  }
+}
+
+PropertyResult check_solves_point_mass_scenes(const PlannerUnderTest& planner,
+                                              const ContractOptions& options) {
+  return guarded("solves_point_mass_scenes", [&] {
+    Findings findings;
+    std::string summary;
+    for (const char* scene : kScenes) {
+      PointMassSystem system(point_mass::scene_by_name(scene));
+      const Problem problem = system.problem();
+      int solved = 0;
+      for (int seed = 1; seed <= options.seeds; ++seed)
+        if (make(planner, problem, seed)->solve({.max_iterations = options.solve_budget}).solved())
+          ++solved;
+      findings.expect(solved >= options.min_solved,
+                      cat(scene, ": solved ", solved, " of ", options.seeds,
+                          " seeds, expected at least ", options.min_solved));
+      summary += cat(summary.empty() ? "" : ", ", scene, " ", solved, "/", options.seeds);
+    }
+    return findings.result("solves_point_mass_scenes",
+                           cat(summary, " within ", options.solve_budget, " iterations"));
+  });
+}
+
+PropertyResult check_replay(const PlannerUnderTest& planner, const ContractOptions& options) {
+  return guarded("solutions_replay", [&] {
+    Findings findings;
+    int replayed = 0;
+    for (const char* scene : kScenes) {
+      PointMassSystem system(point_mass::scene_by_name(scene));
+      const Problem problem = system.problem();
+      for (int seed = 1; seed <= options.seeds; ++seed) {
+        const PlannerResult result =
+            make(planner, problem, seed)->solve({.max_iterations = options.solve_budget});
+        if (result.status != Status::kExact) continue;
+        ++replayed;
+        const ReplayReport r = replay(problem, result.path);
+        findings.expect(r.ok(),
+                        cat(scene, " seed ", seed, ": replay error ", r.max_state_error,
+                            ", steps valid ", r.all_steps_valid, ", reaches goal ", r.reaches_goal,
+                            ", starts at start ", r.starts_at_start, ", controls in bounds ",
+                            r.controls_in_bounds, ", durations in limits ", r.durations_in_limits));
+      }
+    }
+    findings.expect(replayed > 0, "no run found an exact solution to replay");
+    return findings.result("solutions_replay",
+                           cat("all ", replayed, " exact solutions replay bit for bit"));
+  });
+}
+
+PropertyResult check_iteration_budget(const PlannerUnderTest& planner, const ContractOptions&) {
+  return guarded("iteration_budget", [&] {
+    PointMassSystem system(point_mass::narrow_passage());
+    const PlannerResult r =
+        make(planner, system.problem(), 1)->solve({.max_iterations = kShortBudget});
+    Findings findings;
+    findings.expect(
+        r.counters.iterations <= kShortBudget,
+        cat("ran ", r.counters.iterations, " iterations of a budget of ", kShortBudget));
+    findings.expect(r.status != Status::kExact,
+                    cat("claims an exact solution after ", kShortBudget,
+                        " iterations, which cannot cross the narrow passage"));
+    return findings.result("iteration_budget", cat("stopped after ", r.counters.iterations, " of ",
+                                                   kShortBudget, " iterations"));
+  });
+}
+
+PropertyResult check_truthful_status(const PlannerUnderTest& planner, const ContractOptions&) {
+  return guarded("truthful_status", [&] {
+    PointMassSystem system(point_mass::narrow_passage());
+    const PlannerResult r =
+        make(planner, system.problem(), 1)->solve({.max_iterations = kShortBudget});
+    Findings findings;
+    if (r.status == Status::kExact) {
+      findings.expect(system.goal().is_satisfied(r.path.final_state()),
+                      "status exact, but the path's final state is not in the goal");
+    } else if (r.status == Status::kApproximate) {
+      const Real true_distance = system.goal().distance(r.path.final_state());
+      findings.expect(std::fabs(true_distance - r.goal_distance) <= 1e-9,
+                      cat("goal_distance ", r.goal_distance, " but the path ends ", true_distance,
+                          " from the goal"));
+      findings.expect(r.goal_distance > 0.0,
+                      cat("approximate with goal_distance ", r.goal_distance, ", expected > 0"));
+      findings.expect(replay(system.problem(), r.path).all_steps_valid,
+                      "the approximate path does not replay: a step is invalid");
+    }
+    return findings.result("truthful_status",
+                           cat("after ", kShortBudget, " iterations: ", to_string(r.status),
+                               ", goal_distance ", r.goal_distance));
+  });
+}
+
+PropertyResult check_time_limit(const PlannerUnderTest& planner, const ContractOptions& options) {
+  return guarded("time_limit", [&] {
+    point_mass::Scene scene = point_mass::narrow_passage();
+    scene.goal_radius = 1e-6;  // practically unreachable: only the clock stops the planner
+    PointMassSystem system(scene);
+    const double limit = options.time_limit;
+    const PlannerResult r = make(planner, system.problem(), 1)->solve({.max_seconds = limit});
+    const double took = r.counters.total_seconds;
+    constexpr double kLatest = 3.0;  // a wide margin: correctness, not speed
+    Findings findings;
+    findings.expect(took >= 0.75 * limit,
+                    cat("stopped after ", took, " s of a ", limit, " s limit (too early)"));
+    findings.expect(took < kLatest, cat("took ", took, " s with a ", limit, " s limit"));
+    return findings.result("time_limit",
+                           cat("stopped after ", took, " s of a ", limit, " s limit"));
+  });
+}
+
+PropertyResult check_same_seed_same_result(const PlannerUnderTest& planner,
+                                           const ContractOptions& options) {
+  return guarded("same_seed_same_result", [&] {
+    PointMassSystem a(point_mass::open_field()), b(point_mass::open_field());
+    const Budget budget{.max_iterations = options.solve_budget};
+    const PlannerResult r1 = make(planner, a.problem(), 9)->solve(budget);
+    const PlannerResult r2 = make(planner, b.problem(), 9)->solve(budget);
+    Findings findings;
+    findings.expect(r1.status == r2.status,
+                    cat("status ", to_string(r1.status), " then ", to_string(r2.status)));
+    findings.expect(same_path(r1.path, r2.path), "the two paths differ");
+    findings.expect(r1.counters.iterations == r2.counters.iterations,
+                    cat(r1.counters.iterations, " iterations then ", r2.counters.iterations));
+    return findings.result("same_seed_same_result",
+                           cat("seed 9 twice: ", to_string(r1.status), " after ",
+                               r1.counters.iterations, " iterations, identical paths"));
+  });
+}
+
+PropertyResult check_clear_resets(const PlannerUnderTest& planner, const ContractOptions& options) {
+  return guarded("clear_resets", [&] {
+    PointMassSystem system(point_mass::open_field());
+    const Budget budget{.max_iterations = options.solve_budget};
+    std::unique_ptr<Planner> p = make(planner, system.problem(), 9);
+    const PlannerResult first = p->solve(budget);
+    p->clear();
+    Findings findings;
+    findings.expect(p->counters().iterations == 0,
+                    cat("after clear(): ", p->counters().iterations, " iterations, expected 0"));
+    findings.expect(!p->solved(), "after clear(): still solved()");
+    const PlannerResult again = p->solve(budget);
+    findings.expect(same_path(first.path, again.path),
+                    "the solve() after clear() found another path than the first");
+    return findings.result("clear_resets", "clear() then solve() gives the first path again");
+  });
+}
+
+PropertyResult check_step_equals_solve(const PlannerUnderTest& planner, const ContractOptions&) {
+  return guarded("step_equals_solve", [&] {
+    PointMassSystem a(point_mass::open_field()), b(point_mass::open_field());
+    std::unique_ptr<Planner> stepped = make(planner, a.problem(), 4);
+    std::unique_ptr<Planner> solved = make(planner, b.problem(), 4);
+    for (int i = 0; i < kMaxSteps && stepped->step() == StepOutcome::kContinue; ++i) {
+    }
+    const PlannerResult r1 = stepped->result();
+    const PlannerResult r2 = solved->solve({.max_iterations = r1.counters.iterations});
+    Findings findings;
+    findings.expect(same_path(r1.path, r2.path),
+                    cat(r1.counters.iterations,
+                        " step() calls and solve() of as many iterations "
+                        "give different paths"));
+    return findings.result("step_equals_solve",
+                           cat(r1.counters.iterations, " step() calls = solve() of as many"));
+  });
+}
+
+PropertyResult check_invalid_start(const PlannerUnderTest& planner, const ContractOptions&) {
+  return guarded("invalid_start", [&] {
+    PointMassSystem system(point_mass::open_field());
+    Problem problem = system.problem();
+    problem.start = {3.5, 3.0, 0.0, 0.0};  // inside an obstacle
+    const PlannerResult r = make(planner, problem, 1)->solve({.max_iterations = 100});
+    Findings findings;
+    findings.expect(r.status == Status::kInvalidStart,
+                    cat("a start inside an obstacle gave status ", to_string(r.status),
+                        ", expected invalid start"));
+    return findings.result("invalid_start", "a start inside an obstacle is status invalid start");
+  });
+}
+
+PropertyResult check_rejects_bad_settings(const PlannerUnderTest& planner, const ContractOptions&) {
+  return guarded("rejects_bad_settings", [&] {
+    PointMassSystem system(point_mass::open_field());
+    const Problem problem = system.problem();
+    Findings findings;
+    for (const auto& [key, value] :
+         std::vector<std::pair<std::string, std::string>>{{"goal_bias", "1.5"},
+                                                          {"goal_bias", "-0.1"},
+                                                          {"goal_bias", "x"},
+                                                          {"no_such_setting", "1"}}) {
+      const std::string setting = key + " = '" + value + "'";
+      try {
+        planner.make(problem, {{key, value}});
+        findings.expect(false, "accepted " + setting);
+      } catch (const std::invalid_argument& e) {
+        findings.expect(std::string(e.what()).find(key) != std::string::npos,
+                        "rejected " + setting + " without naming " + key + ": " + e.what());
+      }
+    }
+    return findings.result("rejects_bad_settings",
+                           "goal_bias 1.5, -0.1, 'x' and an unknown setting are rejected by name");
+  });
+}
+
+std::vector<PropertyResult> check_contract(const PlannerUnderTest& planner,
+                                           const ContractOptions& options) {
+  using Check = PropertyResult (*)(const PlannerUnderTest&, const ContractOptions&);
+  std::vector<PropertyResult> results;
+  for (Check c :
+       {check_solves_point_mass_scenes, check_replay, check_iteration_budget, check_truthful_status,
+        check_time_limit, check_same_seed_same_result, check_clear_resets, check_step_equals_solve,
+        check_invalid_start, check_rejects_bad_settings})
+    results.push_back(c(planner, options));
+  return results;
+}
+
+}  // namespace physplan::contract

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// "No allocation inside step() once warmed up": counted with a replaced global operator new.
+// This executable holds only this test, so the replacement counts nothing else.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "physplan/planners/rrt.hpp"
+#include "physplan/systems/point_mass.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace physplan {
+namespace {
+
+TEST(Rrt, StepAllocatesNothingOnceWarmedUp) {
+  point_mass::Scene scene = point_mass::open_field();
+  scene.goal_radius = 1e-6;  // out of reach: the tree keeps growing
+  point_mass::PointMassSystem system(scene);
+  Rrt rrt(system.problem(), {.seed = 1});
+  // Warm up until the k-d tree has filled each of its levels once (level i first fills at
+  // 32 * 2^i keys; 8192 keys fill level 8), then time steps that stay below 16384 keys, where
+  // level 9 would appear for the first time.
+  for (int i = 0; i < 14000; ++i) rrt.step();
+  const Index nodes = rrt.tree().size();
+  ASSERT_GT(nodes, 8192);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 2000; ++i) rrt.step();
+  ASSERT_LT(rrt.tree().size(), 16384);
+  EXPECT_EQ(g_allocations.load() - before, 0)
+      << "over 2000 steps growing the tree from " << nodes << " to " << rrt.tree().size();
+}
+
+}  // namespace
+}  // namespace physplan

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Assignment 03, built against an installed physplan:
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<physplan prefix> && cmake --build build
+#   build/grade            # prints the grading and the mini benchmark, writes grade.json
+cmake_minimum_required(VERSION 3.25)
+project(new_planner LANGUAGES CXX)
+
+find_package(physplan REQUIRED COMPONENTS planners contract)
+
+add_executable(grade grade.cpp my_planner.cpp)
+target_link_libraries(grade PRIVATE physplan::planners physplan::contract)
+target_compile_options(grade PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
