@@ -276,6 +276,15 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
     check_same_experiment(config_from_json(nlohmann::json::parse(in)), config, config_file.string());
     records = read_records(results.string());
     for (const RunRecord& r : records) done.insert(run_key(r));
+    // Rewrite the file with the complete records only, so that a line cut short by the
+    // interruption is dropped rather than glued to the next record (write aside, then rename).
+    const fs::path rewritten = results.string() + ".tmp";
+    {
+      std::ofstream kept(rewritten);
+      for (const RunRecord& r : records) kept << to_json(r).dump() << "\n";
+      if (!kept) throw std::invalid_argument("--resume: cannot write " + rewritten.string());
+    }
+    fs::rename(rewritten, results);
   }
   {
     std::ofstream cfg(config_file);

@@ -1,11 +1,19 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# tests/bench: physplan-bench's parts, tested with hand-made run records (no planning).
-find_package(GTest REQUIRED)  # its targets are per folder: needed while bench/ adds this one
-include(GoogleTest)
+# tests/bench: physplan-bench's report, tested with hand-made run records (no planning), and
+# its runner on small real benchmarks.
 physplan_add_test(test_report SOURCES test_report.cpp LIBS physplan_bench_lib)
 target_compile_definitions(test_report PRIVATE
   PHYSPLAN_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/bench/scenes"
   PHYSPLAN_REPORT_SAMPLE_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_sample")
+
+physplan_add_test(test_runner SOURCES test_runner.cpp LIBS physplan_bench_lib)
+target_compile_definitions(test_runner PRIVATE PHYSPLAN_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/runner")
+
+# A real Ctrl-C: physplan-bench interrupted by SIGINT, then --resume.
+add_test(NAME bench.interrupt_then_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_resume.sh $<TARGET_FILE:physplan-bench>
+          ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bench.interrupt_then_resume PROPERTIES TIMEOUT 300)
 
 # OMPL's own script reads the logs into an SQLite database (label ompl; Debian: ompl-demos).
 find_program(PHYSPLAN_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// physplan-bench's runner: seeds from identities, every run on disk as it finishes, --resume
+// neither loses nor repeats runs, shards partition the jobs and merge joins them, bad settings
+// stop before any work. Real runs, kept small: paper_a, RRT, a few runs of a 20 s limit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "runner.hpp"
+
+namespace physplan::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+Config small_config(const std::string& out, int runs) {
+  Config c;
+  c.scenes = {resolve_scene("paper_a")};
+  c.planners = {"rrt"};
+  c.runs = runs;
+  c.time_limit = 20.0;
+  c.seed = 3;
+  c.workers = 2;
+  c.out_dir = (fs::path(PHYSPLAN_TEST_OUT_DIR) / out).string();
+  fs::remove_all(c.out_dir);
+  return c;
+}
+
+std::vector<RunRecord> records_of(const Config& c) {
+  return read_records((fs::path(c.out_dir) / "results.jsonl").string());
+}
+
+std::string identity(const RunRecord& r) {
+  return run_key(r) + " " + std::to_string(r.seed) + " " + r.status + " " +
+         std::to_string(r.iterations) + " " + std::to_string(r.segments);
+}
+
+TEST(Runner, SeedsComeFromTheRunsIdentity) {
+  EXPECT_EQ(run_seed(1, "paper_a", "rrt", 0), run_seed(1, "paper_a", "rrt", 0));
+  EXPECT_NE(run_seed(1, "paper_a", "rrt", 0), run_seed(1, "paper_a", "rrt", 1));
+  EXPECT_NE(run_seed(1, "paper_a", "rrt", 0), run_seed(1, "paper_a", "kpiece", 0));
+  EXPECT_NE(run_seed(1, "paper_a", "rrt", 0), run_seed(2, "paper_a", "rrt", 0));
+}
+
+TEST(Runner, ResumeNeitherLosesNorRepeatsRuns) {
+  // The whole benchmark in one go...
+  Config whole = small_config("whole", 4);
+  std::ostringstream quiet;
+  EXPECT_EQ(run_benchmark(whole, false, quiet), 4);
+  std::set<std::string> expected;
+  for (const RunRecord& r : records_of(whole)) expected.insert(identity(r));
+  ASSERT_EQ(expected.size(), 4u);
+
+  // ... and interrupted: two runs finished, a third being written when the process died.
+  Config interrupted = small_config("interrupted", 4);
+  fs::create_directories(interrupted.out_dir);
+  const std::vector<RunRecord> all = records_of(whole);
+  {
+    std::ofstream cfg(fs::path(interrupted.out_dir) / "config.json");
+    cfg << to_json(interrupted).dump(2);
+    std::ofstream out(fs::path(interrupted.out_dir) / "results.jsonl");
+    out << to_json(all[0]).dump() << "\n" << to_json(all[1]).dump() << "\n";
+    out << to_json(all[2]).dump().substr(0, 40);  // a truncated last line, no newline
+  }
+  // Without --resume the folder is refused, and left as it is.
+  EXPECT_THROW(run_benchmark(interrupted, false, quiet), std::invalid_argument);
+  // With --resume only the two missing runs are done.
+  EXPECT_EQ(run_benchmark(interrupted, true, quiet), 2);
+  std::multiset<std::string> got;
+  for (const RunRecord& r : records_of(interrupted)) got.insert(identity(r));
+  EXPECT_EQ(got.size(), 4u) << "no run lost, none repeated";
+  EXPECT_EQ(std::set<std::string>(got.begin(), got.end()), expected) << "bit-identical runs";
+  // Resuming a finished benchmark does nothing.
+  EXPECT_EQ(run_benchmark(interrupted, true, quiet), 0);
+}
+
+TEST(Runner, ResumeRefusesOtherSettings) {
+  Config first = small_config("settings", 1);
+  std::ostringstream quiet;
+  run_benchmark(first, false, quiet);
+  Config other = first;
+  other.seed = 99;
+  try {
+    run_benchmark(other, true, quiet);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--seed"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Runner, ShardsPartitionTheJobsAndMergeJoinsThem) {
+  Config c = small_config("shards", 3);
+  c.planners = {"rrt", "kpiece"};
+  std::set<std::string> keys;
+  std::size_t total = 0;
+  for (int k = 1; k <= 3; ++k) {
+    c.shard_index = k;
+    c.shard_count = 3;
+    for (const Job& j : enumerate_jobs(c)) keys.insert(run_key("paper_a", j.planner, j.run));
+    total += enumerate_jobs(c).size();
+  }
+  EXPECT_EQ(total, 6u);
+  EXPECT_EQ(keys.size(), 6u);
+
+  std::vector<std::string> dirs;
+  std::ostringstream quiet;
+  for (int k = 1; k <= 2; ++k) {
+    Config shard = small_config("shard" + std::to_string(k), 2);
+    shard.shard_index = k;
+    shard.shard_count = 2;
+    run_benchmark(shard, false, quiet);
+    dirs.push_back(shard.out_dir);
+  }
+  const std::string merged = (fs::path(PHYSPLAN_TEST_OUT_DIR) / "merged").string();
+  fs::remove_all(merged);
+  merge_results(dirs, merged, quiet);
+  EXPECT_EQ(read_records((fs::path(merged) / "results.jsonl").string()).size(), 2u);
+  EXPECT_TRUE(fs::exists(fs::path(merged) / "summary.md"));
+  EXPECT_TRUE(fs::exists(fs::path(merged) / "paper_a.log"));
+}
+
+TEST(Runner, BadSettingsStopBeforeAnyWorkNamingTheFlag) {
+  const auto message = [](const Config& c) -> std::string {
+    try {
+      validate(c);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  Config c = small_config("bad", 1);
+  c.runs = 0;
+  EXPECT_NE(message(c).find("--runs"), std::string::npos);
+  c = small_config("bad", 1);
+  c.time_limit = -1;
+  EXPECT_NE(message(c).find("--time-limit"), std::string::npos);
+  c = small_config("bad", 1);
+  c.planners = {"rrt", "astar"};
+  EXPECT_NE(message(c).find("unknown planner 'astar'"), std::string::npos);
+  c = small_config("bad", 1);
+  c.shard_index = 3;
+  c.shard_count = 2;
+  EXPECT_NE(message(c).find("--shard"), std::string::npos);
+  EXPECT_THROW(resolve_scene("paper_z"), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(c.out_dir));
+}
+
+TEST(Runner, EverySuccessReplaysUnderTheRules) {
+  Config c = small_config("replay", 2);
+  std::ostringstream quiet;
+  run_benchmark(c, false, quiet);
+  for (const RunRecord& r : records_of(c)) {
+    EXPECT_TRUE(r.success) << run_key(r);
+    EXPECT_TRUE(r.rules_respected);
+    EXPECT_EQ(r.replay_error, 0.0);
+    EXPECT_TRUE(r.action.has_value());
+  }
+}
+
+}  // namespace
+}  // namespace physplan::bench
