@@ -262,8 +262,45 @@ endif()
 # -- end 08_contacts, 09_rules, 10_metrics --
 
 # -- 11_benchmarking, 12_microbenchmarking, 13_own_planner (tutorials engineer: benchmarks, own planner) --
-if(TARGET physplan_bench_lib)
+if(TARGET physplan_bench_lib)  # bench/paper: needs physics, knowledge and metrics
   physplan_add_tutorial(11_benchmarking LIBS physplan_bench_lib
-    CHECKPOINT [[wrote bench-out/figure_success\.svg]])
+    CHECKPOINT [[^  rrt    run 0: seed 219820797431495139$]]
+               [[^  kpiece run 2: seed 14561295229991214226$]]
+               [[^  rrt    3 runs: 3 succeeded \(3 exact, 0 approximate\)]]
+               [[^  est    3 runs: 3 succeeded \(3 exact, 0 approximate\)]]
+               [[^  kpiece 3 runs: 3 succeeded \(3 exact, 0 approximate\)]]
+               [[smallest two-sided p with 3 runs a side: 0\.100]]
+               [[--resume: 0 runs to do, 9 already in bench-out/results\.jsonl]]
+               [[without --resume: --out bench-out already holds results]]
+               [[merged: 9 runs. equal to the single run, run for run: yes]]
+               [[wrote 11_benchmarking\.svg]])
+endif()
+find_package(benchmark QUIET)      # Debian: libbenchmark-dev
+find_package(nlohmann_json QUIET)  # Debian: nlohmann-json3-dev
+if(benchmark_FOUND AND nlohmann_json_FOUND)
+  physplan_add_tutorial(12_microbenchmarking
+    LIBS physplan::core benchmark::benchmark nlohmann_json::nlohmann_json
+    CHECKPOINT [[n =    100: linear and kdtree give the same nearest id for 1024 of 1024 queries]]
+               [[n = 100000: linear and kdtree give the same nearest id for 1024 of 1024 queries]]
+               [[^BM_NearestQuery/linear/n:100000 ]]
+               [[^BM_NearestQuery/kdtree/n:100000 ]]
+               [[12_microbenchmarking\.json: 4 linear and 4 kdtree benchmarks]])
+endif()
+if(TARGET physplan_metrics)
+  physplan_add_tutorial(13_own_planner LIBS physplan::planners physplan::metrics
+    CHECKPOINT [[^registered planners: .* my-random-tree$]]
+               [[^open_field     exact after +[0-9]+ iterations, .* replay: reaches the goal$]]
+               [[^narrow_passage exact after +[0-9]+ iterations, .* replay: reaches the goal$]]
+               [[^same seed, same result: yes$]]
+               [[^after clear\(\), the same result again: yes$]]
+               [[^after 40 iterations: approximate, goal_distance [0-9.]+ m, .*: true$]]
+               [[^rejected: RandomTreeSettings\.child_weight = -1\.000000: expected >= 0$]]
+               [[^rejected: planner 'my-random-tree': setting goal_bias = 'x': expected a number$]]
+               [[^rejected: planner 'my-random-tree': unknown setting 'child_wieght']]
+               [[^open_field     rrt            20/20 ]]
+               [[^open_field     my-random-tree  9/20 ]]
+               [[^narrow_passage rrt            20/20 ]]
+               [[^narrow_passage my-random-tree 18/20 ]]
+               [[wrote 13_own_planner\.svg]])
 endif()
 # -- end 11_benchmarking, 12_microbenchmarking, 13_own_planner --

@@ -64,7 +64,8 @@ int main() {
   bench::Config config;
   config.scenes = {bench::resolve_scene("paper_a")};  // bench/scenes/paper_a.yaml
   config.planners = {"rrt", "est", "kpiece"};         // any registered names
-  config.runs = 3;           // per scene and planner (the paper: 50)
+
+  config.runs = 3;           // per scene and planner (the paper: 10)
   config.time_limit = 10.0;  // seconds per run (the paper: 500)
   config.seed = 1;           // the base seed: each run's own seed derives from it
   config.workers = 2;        // runs in parallel, each with its own push world
@@ -136,8 +137,8 @@ int main() {
       if (r.planner == planner && r.success && r.action) values.push_back(*r.action);
     return values;
   };
-  const physplan::metrics::UTest u = physplan::metrics::mann_whitney_u(action_of("rrt"),
-                                                                       action_of("kpiece"));
+  const physplan::metrics::UTest u =
+      physplan::metrics::mann_whitney_u(action_of("rrt"), action_of("kpiece"));
   std::printf("\nRRT vs KPIECE, action: U = %.0f, p = %.3f (%s): %s\n", u.u, u.p_value,
               u.exact ? "exact" : "normal approximation",
               u.p_value < 0.05 ? "a difference at p < 0.05" : "no difference shown");
