@@ -27,7 +27,8 @@ void draw_tree(physplan::Svg& svg, const physplan::Tree& tree) {
 
 void draw_path(physplan::Svg& svg, const physplan::ControlPath& path) {
   std::vector<std::pair<double, double>> points;
-  for (int i = 0; i <= path.segment_count(); ++i) points.emplace_back(path.state(i)[0], path.state(i)[1]);
+  for (int i = 0; i <= path.segment_count(); ++i)
+    points.emplace_back(path.state(i)[0], path.state(i)[1]);
   svg.polyline(points, R"(stroke="#d62828" stroke-width="2.5")");
 }
 
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--planner", planner_name, "a registered planner")->capture_default_str();
   app.add_option("--seed", seed, "the planner's random seed")->capture_default_str();
   app.add_option("--iterations", iterations, "iteration budget")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--svg", svg_file, "where to write the picture")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -59,16 +61,18 @@ int main(int argc, char** argv) {
     std::printf("status: %s (goal distance %.3f)\n", std::string(to_string(result.status)).c_str(),
                 result.goal_distance);
     std::printf("path: %d segments, %.2f s\n", result.path.segment_count(), result.path.duration());
-    std::printf("iterations %lld, propagations %lld, tree %lld nodes, %.1f ms (%.0f %% propagating)\n",
-                static_cast<long long>(c.iterations), static_cast<long long>(c.propagations),
-                static_cast<long long>(c.tree_size), 1e3 * c.total_seconds,
-                c.total_seconds > 0 ? 100.0 * c.propagate_seconds / c.total_seconds : 0.0);
+    std::printf(
+        "iterations %lld, propagations %lld, tree %lld nodes, %.1f ms (%.0f %% propagating)\n",
+        static_cast<long long>(c.iterations), static_cast<long long>(c.propagations),
+        static_cast<long long>(c.tree_size), 1e3 * c.total_seconds,
+        c.total_seconds > 0 ? 100.0 * c.propagate_seconds / c.total_seconds : 0.0);
     std::printf("replay: %s (max state error %.3g, final goal distance %.3f)\n",
                 replay.ok() ? "reaches the goal" : "FAILS", replay.max_state_error,
                 replay.final_goal_distance);
 
     physplan::Svg svg = physplan::point_mass::draw_scene(system.scene());
-    if (const auto* rrt = dynamic_cast<const physplan::Rrt*>(planner.get())) draw_tree(svg, rrt->tree());
+    if (const auto* rrt = dynamic_cast<const physplan::Rrt*>(planner.get()))
+      draw_tree(svg, rrt->tree());
     draw_path(svg, result.path);
     svg.save(svg_file);
     std::printf("wrote %s\n", svg_file.c_str());

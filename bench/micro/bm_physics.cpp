@@ -245,15 +245,15 @@ void run_floor(benchmark::State& state, const std::string& name) {
 int register_all() {
   for (const char* name : kScenes) {
     const std::string n = name;
-    benchmark::RegisterBenchmark(("PushPropagate/" + n).c_str(),
-                                 [n](benchmark::State& s) { run_propagator(s, n, true); })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("PushPropagateAwake/" + n).c_str(),
-                                 [n](benchmark::State& s) { run_propagator(s, n, false); })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("OdeFloor/" + n).c_str(),
-                                 [n](benchmark::State& s) { run_floor(s, n); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("PushPropagate/" + n).c_str(), [n](benchmark::State& s) {
+      run_propagator(s, n, true);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("PushPropagateAwake/" + n).c_str(), [n](benchmark::State& s) {
+      run_propagator(s, n, false);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("OdeFloor/" + n).c_str(), [n](benchmark::State& s) {
+      run_floor(s, n);
+    })->Unit(benchmark::kMillisecond);
   }
   return 0;
 }

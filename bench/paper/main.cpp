@@ -38,8 +38,9 @@ constexpr double kDefaultTimeLimit = 60.0;
 
 int main(int argc, char** argv) {
   using namespace physplan;
-  CLI::App app{"physplan-bench: the paper's benchmark (scenes x planners x runs), its metrics, "
-               "tables, OMPL logs and figures"};
+  CLI::App app{
+      "physplan-bench: the paper's benchmark (scenes x planners x runs), its metrics, "
+      "tables, OMPL logs and figures"};
   app.require_subcommand(0, 1);
 
   std::string scenes_text = "paper_a,paper_b,paper_c";
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", resume, "continue the runs already in --out");
   app.add_option("--shard", shard, "run only shard K of N (K/N), e.g. for a Slurm array")
       ->capture_default_str();
-  app.add_flag("--no-rules", no_rules, "plan with physics' own checks only (no manipulation rules)");
+  app.add_flag("--no-rules", no_rules,
+               "plan with physics' own checks only (no manipulation rules)");
 
   CLI::App* merge = app.add_subcommand("merge", "join the results of several shards and report");
   std::vector<std::string> merge_dirs;

@@ -12,11 +12,11 @@ using nlohmann::json;
 json to_json(const Config& c) {
   json scenes = json::array();
   for (const SceneRef& s : c.scenes) scenes.push_back({{"name", s.name}, {"file", s.file}});
-  return {{"scenes", scenes},          {"planners", c.planners},
-          {"runs", c.runs},            {"time_limit", c.time_limit},
-          {"seed", c.seed},            {"rules", c.rules},
-          {"workers", c.workers},      {"shard", {c.shard_index, c.shard_count}},
-          {"out_dir", c.out_dir},      {"version", c.version}};
+  return {{"scenes", scenes},     {"planners", c.planners},
+          {"runs", c.runs},       {"time_limit", c.time_limit},
+          {"seed", c.seed},       {"rules", c.rules},
+          {"workers", c.workers}, {"shard", {c.shard_index, c.shard_count}},
+          {"out_dir", c.out_dir}, {"version", c.version}};
 }
 
 Config config_from_json(const json& j) {
@@ -123,7 +123,8 @@ std::string run_key(const std::string& scene, const std::string& planner, int ru
 std::uint64_t run_seed(std::uint64_t base, const std::string& scene, const std::string& planner,
                        int run) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the identity
-  for (char c : run_key(scene, planner, run)) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  for (char c : run_key(scene, planner, run))
+    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
   std::uint64_t z = h ^ (base * 0x9E3779B97F4A7C15ULL);  // SplitMix64 finaliser
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
@@ -153,8 +154,8 @@ std::vector<RunRecord> read_records(const std::string& path) {
     try {
       records.push_back(record_from_json(j));
     } catch (const json::exception& e) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": malformed run record: " +
-                               e.what());
+      throw std::runtime_error(path + ":" + std::to_string(number) +
+                               ": malformed run record: " + e.what());
     }
   }
   return records;

@@ -24,13 +24,13 @@ struct Config {
   std::vector<SceneRef> scenes;
   std::vector<std::string> planners;
   int runs = 10;
-  double time_limit = 30.0;      // seconds per run
-  std::uint64_t seed = 1;        // the base seed
-  bool rules = true;             // plan with the knowledge module's rules
+  double time_limit = 30.0;  // seconds per run
+  std::uint64_t seed = 1;    // the base seed
+  bool rules = true;         // plan with the knowledge module's rules
   int workers = 2;
   int shard_index = 1, shard_count = 1;  // --shard K/N
   std::string out_dir = "results";
-  std::string version;           // physplan's version
+  std::string version;  // physplan's version
 };
 
 struct RunRecord {
@@ -39,8 +39,8 @@ struct RunRecord {
   int run = 0;
   std::uint64_t seed = 0;
   // Outcome of planning.
-  std::string status;            // physplan::to_string(Status): exact, approximate, none, ...
-  double time = 0.0;             // planning time [s]
+  std::string status;  // physplan::to_string(Status): exact, approximate, none, ...
+  double time = 0.0;   // planning time [s]
   double goal_distance = 0.0;
   std::int64_t iterations = 0, propagations = 0, valid_steps = 0, invalid_steps = 0;
   std::int64_t tree_size = 0;

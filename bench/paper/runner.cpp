@@ -4,15 +4,15 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <ctime>
-#include <csignal>
-#include <cstring>
-#include <map>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -37,10 +37,12 @@ std::vector<Job> enumerate_jobs(const Config& config) {
   for (std::size_t s = 0; s < config.scenes.size(); ++s)
     for (const std::string& planner : config.planners)
       for (int run = 0; run < config.runs; ++run)
-        all.push_back({s, planner, run, run_seed(config.seed, config.scenes[s].name, planner, run)});
+        all.push_back(
+            {s, planner, run, run_seed(config.seed, config.scenes[s].name, planner, run)});
   std::vector<Job> mine;
   for (std::size_t i = 0; i < all.size(); ++i)
-    if (static_cast<int>(i % static_cast<std::size_t>(config.shard_count)) + 1 == config.shard_index)
+    if (static_cast<int>(i % static_cast<std::size_t>(config.shard_count)) + 1 ==
+        config.shard_index)
       mine.push_back(all[i]);
   return mine;
 }
@@ -59,7 +61,8 @@ SceneRef resolve_scene(const std::string& name_or_file) {
     if (fs::exists(file)) return {name_or_file, file.string()};
   }
   throw std::invalid_argument("--scenes: unknown scene '" + name_or_file + "'; expected a name " +
-                              "in " + folders.back() + " (paper_a, paper_b, paper_c) or a .yaml file");
+                              "in " + folders.back() +
+                              " (paper_a, paper_b, paper_c) or a .yaml file");
 }
 
 void validate(const Config& c) {
@@ -72,8 +75,8 @@ void validate(const Config& c) {
     throw std::invalid_argument("--planners: unknown planner '" + p + "'; known: " + known);
   }
   check(c.runs > 0, "--runs " + std::to_string(c.runs) + ": expected a positive number of runs");
-  check(c.time_limit > 0.0, "--time-limit " + std::to_string(c.time_limit) +
-                                ": expected a positive number of seconds");
+  check(c.time_limit > 0.0,
+        "--time-limit " + std::to_string(c.time_limit) + ": expected a positive number of seconds");
   check(c.workers > 0, "--workers " + std::to_string(c.workers) + ": expected at least 1");
   check(c.shard_count >= 1 && c.shard_index >= 1 && c.shard_index <= c.shard_count,
         "--shard " + std::to_string(c.shard_index) + "/" + std::to_string(c.shard_count) +
@@ -128,11 +131,13 @@ RunRecord run_one(const Config& config, const physics::Scene& scene, const Job& 
   r.tree_size = result.counters.tree_size;
   r.propagate_seconds = result.counters.propagate_seconds;
   r.other_seconds = result.counters.other_seconds();
-  for (const knowledge::RuleCount& c : planning_rules.set.counts()) r.rule_rejections[c.name] = c.rejected;
+  for (const knowledge::RuleCount& c : planning_rules.set.counts())
+    r.rule_rejections[c.name] = c.rejected;
   r.steps_checked = planning_rules.set.steps_checked();
   const auto& stops = system.propagator().stops();
   for (int reason = 1; reason < static_cast<int>(stops.size()); ++reason)
-    r.physics_stops[physics::to_string(static_cast<physics::StopReason>(reason))] = stops[static_cast<std::size_t>(reason)];
+    r.physics_stops[physics::to_string(static_cast<physics::StopReason>(reason))] =
+        stops[static_cast<std::size_t>(reason)];
 
   const ControlPath& path = result.path;
   r.segments = path.segment_count();
@@ -177,7 +182,8 @@ namespace {
 const char* g_interrupt_message = nullptr;
 void on_interrupt(int) {
   if (g_interrupt_message != nullptr) {
-    const ssize_t ignored = write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
+    const ssize_t ignored =
+        write(STDERR_FILENO, g_interrupt_message, std::strlen(g_interrupt_message));
     (void)ignored;
   }
   _exit(130);
@@ -186,7 +192,8 @@ void on_interrupt(int) {
 class Progress {
  public:
   Progress(std::ostream& out, int total) : out_(out), total_(total), t0_(Clock::now()) {
-    tty_ = &out == &std::cerr ? isatty(STDERR_FILENO) : (&out == &std::cout && isatty(STDOUT_FILENO));
+    tty_ =
+        &out == &std::cerr ? isatty(STDERR_FILENO) : (&out == &std::cout && isatty(STDOUT_FILENO));
   }
   void done(const RunRecord& r) {
     std::lock_guard lock(mutex_);
@@ -199,9 +206,10 @@ class Progress {
       const int filled = total_ > 0 ? kWidth * done_ / total_ : kWidth;
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.resize(kWidth, '.');
-      std::snprintf(line, sizeof line, "\r[%s] %d/%d runs, ETA %dm%02ds  (%s %s #%d: %s)   ", bar.c_str(),
-                    done_, total_, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60,
-                    r.scene.c_str(), r.planner.c_str(), r.run, r.success ? "solved" : r.status.c_str());
+      std::snprintf(line, sizeof line, "\r[%s] %d/%d runs, ETA %dm%02ds  (%s %s #%d: %s)   ",
+                    bar.c_str(), done_, total_, static_cast<int>(eta) / 60,
+                    static_cast<int>(eta) % 60, r.scene.c_str(), r.planner.c_str(), r.run,
+                    r.success ? "solved" : r.status.c_str());
       out_ << line << (done_ == total_ ? "\n" : "") << std::flush;
     } else {
       std::snprintf(line, sizeof line, "run %d/%d: %s %s #%d %s in %.2f s (ETA %.0f s)\n", done_,
@@ -261,7 +269,9 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
   const fs::path out = config.out_dir;
   std::error_code ec;
   fs::create_directories(out / "pictures", ec);
-  if (ec) throw std::invalid_argument("--out " + out.string() + ": cannot create it (" + ec.message() + ")");
+  if (ec)
+    throw std::invalid_argument("--out " + out.string() + ": cannot create it (" + ec.message() +
+                                ")");
   const fs::path results = out / "results.jsonl", config_file = out / "config.json";
 
   // Resume, or refuse to overwrite what was already computed.
@@ -269,11 +279,13 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
   std::vector<RunRecord> records;
   if (fs::exists(results) && fs::file_size(results) > 0) {
     if (!resume)
-      throw std::invalid_argument("--out " + out.string() + " already holds results; add --resume "
+      throw std::invalid_argument("--out " + out.string() +
+                                  " already holds results; add --resume "
                                   "to continue them, or choose another --out");
     std::ifstream in(config_file);
     if (!in) throw std::invalid_argument("--resume: " + config_file.string() + " is missing");
-    check_same_experiment(config_from_json(nlohmann::json::parse(in)), config, config_file.string());
+    check_same_experiment(config_from_json(nlohmann::json::parse(in)), config,
+                          config_file.string());
     records = read_records(results.string());
     for (const RunRecord& r : records) done.insert(run_key(r));
     // Rewrite the file with the complete records only, so that a line cut short by the
@@ -289,12 +301,14 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
   {
     std::ofstream cfg(config_file);
     if (!(cfg << to_json(config).dump(2) << "\n"))
-      throw std::invalid_argument("--out " + out.string() + ": cannot write " + config_file.string());
+      throw std::invalid_argument("--out " + out.string() + ": cannot write " +
+                                  config_file.string());
   }
 
   std::vector<Job> todo;
   for (const Job& job : enumerate_jobs(config))
-    if (!done.count(run_key(config.scenes[job.scene].name, job.planner, job.run))) todo.push_back(job);
+    if (!done.count(run_key(config.scenes[job.scene].name, job.planner, job.run)))
+      todo.push_back(job);
 
   std::ofstream append(results, std::ios::app);
   if (!append) throw std::invalid_argument("--out: cannot append to " + results.string());
@@ -313,7 +327,9 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
       const Job& job = todo[i];
       const std::string& scene = config.scenes[job.scene].name;
       const std::string picture =
-          job.run == 0 ? (out / "pictures" / ("tree_" + scene + "_" + job.planner + ".svg")).string() : "";
+          job.run == 0
+              ? (out / "pictures" / ("tree_" + scene + "_" + job.planner + ".svg")).string()
+              : "";
       try {
         const RunRecord r = run_one(config, scenes[job.scene], job, picture);
         {
@@ -329,7 +345,8 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
     }
   };
   std::vector<std::thread> threads;
-  const int n = std::min<int>(config.workers, static_cast<int>(std::max<std::size_t>(todo.size(), 1)));
+  const int n =
+      std::min<int>(config.workers, static_cast<int>(std::max<std::size_t>(todo.size(), 1)));
   for (int w = 0; w < n; ++w) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
   std::signal(SIGINT, SIG_DFL);
@@ -338,7 +355,8 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
 
   ReportOptions options;
   options.started_at = started_at;
-  for (const std::string& planner : config.planners) options.planner_settings[planner] = planner_settings(scenes);
+  for (const std::string& planner : config.planners)
+    options.planner_settings[planner] = planner_settings(scenes);
   write_report(config, records, progress, options);
   return static_cast<int>(todo.size());
 }
@@ -351,10 +369,13 @@ void merge_results(const std::vector<std::string>& dirs, const std::string& out_
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const fs::path dir = dirs[i];
     std::ifstream in(dir / "config.json");
-    if (!in) throw std::invalid_argument("merge: " + (dir / "config.json").string() + " is missing");
+    if (!in)
+      throw std::invalid_argument("merge: " + (dir / "config.json").string() + " is missing");
     const Config c = config_from_json(nlohmann::json::parse(in));
-    if (i == 0) merged = c;
-    else check_same_experiment(merged, c, (dir / "config.json").string());
+    if (i == 0)
+      merged = c;
+    else
+      check_same_experiment(merged, c, (dir / "config.json").string());
     merged.runs = std::max(merged.runs, c.runs);
     for (RunRecord& r : read_records((dir / "results.jsonl").string())) {
       const std::string key = run_key(r);

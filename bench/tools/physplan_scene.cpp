@@ -23,10 +23,10 @@ namespace {
 void print_summary(const pp::Scene& s, const pp::FreePathResult& fill) {
   std::cout << s.source << ": ok";
   if (!s.description.empty()) std::cout << " (" << s.description << ")";
-  std::cout << "\n  lengths in " << s.length_unit << "; robot: sphere r " << s.robot.radius
-            << ", " << s.robot.mass << " kg, start (" << s.robot.start.x() << ", "
-            << s.robot.start.y() << ")\n  goal: (" << s.goal.position.x() << ", "
-            << s.goal.position.y() << ") radius " << s.goal.radius << '\n';
+  std::cout << "\n  lengths in " << s.length_unit << "; robot: sphere r " << s.robot.radius << ", "
+            << s.robot.mass << " kg, start (" << s.robot.start.x() << ", " << s.robot.start.y()
+            << ")\n  goal: (" << s.goal.position.x() << ", " << s.goal.position.y() << ") radius "
+            << s.goal.radius << '\n';
   for (pp::Category c : {pp::Category::kFixed, pp::Category::kFree, pp::Category::kConstrained}) {
     std::cout << "  " << pp::to_string(c) << " (" << s.count(c) << "):";
     for (const pp::BodySpec& b : s.bodies) {
@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   std::string svg_out;
   app.add_option("FILE", files, "scene files (YAML)")->required();
-  app.add_option("--svg", svg_out, "draw the scene(s): a file for one scene, a directory for several");
+  app.add_option("--svg", svg_out,
+                 "draw the scene(s): a file for one scene, a directory for several");
   CLI11_PARSE(app, argc, argv);
 
   int failures = 0;

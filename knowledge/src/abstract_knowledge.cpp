@@ -64,7 +64,8 @@ AbstractKnowledge derive_abstract_knowledge(const physics::PushSystem& system,
       b.regions = faces_along(spec, b.axis_body, tolerance);
     }
     // The goal is occupied by a body whose footprint reaches into the goal disc.
-    if (k.goal_occupied_by < 0 && physics::footprint_distance(spec, k.goal_position) < k.goal_radius)
+    if (k.goal_occupied_by < 0 &&
+        physics::footprint_distance(spec, k.goal_position) < k.goal_radius)
       k.goal_occupied_by = i;
     k.bodies.push_back(std::move(b));
   }
@@ -87,10 +88,11 @@ std::string AbstractKnowledge::describe() const {
   }
   int fixed = 0;
   for (const BodyKnowledge& b : bodies) fixed += b.category == physics::Category::kFixed;
-  std::snprintf(line, sizeof line, "%d fixed bodies; goal (%.1f, %.1f) r %.1f is %s%s\n", fixed,
-                goal_position.x(), goal_position.y(), goal_radius,
-                goal_occupied_by < 0 ? "free" : "occupied by ",
-                goal_occupied_by < 0 ? "" : bodies[static_cast<std::size_t>(goal_occupied_by)].name.c_str());
+  std::snprintf(
+      line, sizeof line, "%d fixed bodies; goal (%.1f, %.1f) r %.1f is %s%s\n", fixed,
+      goal_position.x(), goal_position.y(), goal_radius,
+      goal_occupied_by < 0 ? "free" : "occupied by ",
+      goal_occupied_by < 0 ? "" : bodies[static_cast<std::size_t>(goal_occupied_by)].name.c_str());
   out += line;
   return out;
 }

@@ -26,11 +26,12 @@ BodyMotion InstantiatedKnowledge::motion_of(StateView before, StateView after, i
   BodyMotion m;
   m.position = {after[o + kPos], after[o + kPos + 1]};
   m.z = after[o + kPos + 2];
-  m.yaw = yaw_of(after[o + kQuat], after[o + kQuat + 1], after[o + kQuat + 2], after[o + kQuat + 3]);
+  m.yaw =
+      yaw_of(after[o + kQuat], after[o + kQuat + 1], after[o + kQuat + 2], after[o + kQuat + 3]);
   if (!before.empty()) {
     m.displacement = m.position - Eigen::Vector2d(before[o + kPos], before[o + kPos + 1]);
-    const double yaw_before = yaw_of(before[o + kQuat], before[o + kQuat + 1], before[o + kQuat + 2],
-                                     before[o + kQuat + 3]);
+    const double yaw_before = yaw_of(before[o + kQuat], before[o + kQuat + 1],
+                                     before[o + kQuat + 2], before[o + kQuat + 3]);
     m.yaw_change = wrap_angle(m.yaw - yaw_before);
   }
   return m;

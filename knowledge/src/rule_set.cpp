@@ -19,8 +19,8 @@ RuleSet RuleSet::paper_rules(const AbstractKnowledge& knowledge, RuleTolerances 
 void RuleSet::add(std::unique_ptr<Rule> rule) {
   check(rule != nullptr, "RuleSet::add: expected a rule, got null");
   for (const auto& r : rules_)
-    check(r->name() != rule->name(), "RuleSet::add: a rule named '" + rule->name() +
-                                         "' is already in the set");
+    check(r->name() != rule->name(),
+          "RuleSet::add: a rule named '" + rule->name() + "' is already in the set");
   rules_.push_back(std::move(rule));
   rejected_.push_back(0);
 }

@@ -58,9 +58,10 @@ class AxisOnly final : public Rule {
       const double along = std::fabs(t.normal_in_b.dot(b.axis_body));
       if (along < min_cos_) {
         const double angle = std::acos(std::min(1.0, along)) / kDegToRad;
-        return Verdict::fail(format("the robot pushes '%s' on a side face: the contact normal is "
-                                    "%.0f deg off its axis (at most %.0f allowed)",
-                                    b.name.c_str(), angle, tol_.face_angle_deg));
+        return Verdict::fail(
+            format("the robot pushes '%s' on a side face: the contact normal is "
+                   "%.0f deg off its axis (at most %.0f allowed)",
+                   b.name.c_str(), angle, tol_.face_angle_deg));
       }
     }
     // Every constrained body stays on the line through its start along its axis, unturned.
@@ -68,7 +69,8 @@ class AxisOnly final : public Rule {
       if (b.category != physics::Category::kConstrained) continue;
       const BodyMotion& m = now.motion(b.body);
       const Eigen::Vector2d offset = m.position - b.initial_position;
-      const double across = std::fabs(offset.x() * b.axis_world.y() - offset.y() * b.axis_world.x());
+      const double across =
+          std::fabs(offset.x() * b.axis_world.y() - offset.y() * b.axis_world.x());
       if (across > tol_.max_drift)
         return Verdict::fail(format("'%s' drifted %.2f across its axis (at most %.2f allowed)",
                                     b.name.c_str(), across, tol_.max_drift));
@@ -100,7 +102,8 @@ class InBounds final : public Rule {
     if (!inside(now.robot())) return Verdict::fail("the robot left the state bounds");
     for (const BodyKnowledge& b : now.abstract().bodies) {
       if (b.state_offset < 0) continue;
-      if (!inside(now.motion(b.body))) return Verdict::fail("'" + b.name + "' left the state bounds");
+      if (!inside(now.motion(b.body)))
+        return Verdict::fail("'" + b.name + "' left the state bounds");
     }
     return Verdict::pass();
   }
@@ -134,8 +137,8 @@ void RuleTolerances::validate() const {
   check(face_angle_deg > 0.0 && face_angle_deg < 90.0,
         "RuleTolerances.face_angle_deg = " + std::to_string(face_angle_deg) +
             ": expected a value in (0, 90)");
-  check(max_drift >= 0.0, "RuleTolerances.max_drift = " + std::to_string(max_drift) +
-                              ": expected >= 0");
+  check(max_drift >= 0.0,
+        "RuleTolerances.max_drift = " + std::to_string(max_drift) + ": expected >= 0");
   check(max_yaw_deg >= 0.0 && max_yaw_deg <= 180.0,
         "RuleTolerances.max_yaw_deg = " + std::to_string(max_yaw_deg) +
             ": expected a value in [0, 180]");

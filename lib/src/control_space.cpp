@@ -10,8 +10,8 @@ ControlSpace::ControlSpace(std::vector<Real> low, std::vector<Real> high)
   check(!low_.empty(), "ControlSpace: expected at least one control axis");
   check(low_.size() == high_.size(), "ControlSpace: low and high bounds differ in length");
   for (std::size_t i = 0; i < low_.size(); ++i)
-    check(low_[i] < high_[i], "ControlSpace: axis " + std::to_string(i) +
-                                  " has low >= high; expected low < high");
+    check(low_[i] < high_[i],
+          "ControlSpace: axis " + std::to_string(i) + " has low >= high; expected low < high");
 }
 
 bool ControlSpace::within_bounds(ControlView u) const {

@@ -12,8 +12,11 @@ void Goal::sample_metric(Rng& /*rng*/, MutableStateView /*key*/) const {
 
 BallGoal::BallGoal(std::vector<int> coords, std::vector<Real> center, Real radius,
                    std::vector<int> metric_axes, int metric_dimension)
-    : coords_(std::move(coords)), center_(std::move(center)), radius_(radius),
-      metric_axes_(std::move(metric_axes)), metric_dimension_(metric_dimension) {
+    : coords_(std::move(coords)),
+      center_(std::move(center)),
+      radius_(radius),
+      metric_axes_(std::move(metric_axes)),
+      metric_dimension_(metric_dimension) {
   check(!coords_.empty(), "BallGoal: expected at least one coordinate");
   check(center_.size() == coords_.size(), "BallGoal: center must have one value per coordinate");
   check(metric_axes_.size() == coords_.size(),

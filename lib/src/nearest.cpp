@@ -40,9 +40,8 @@ void LinearNearest::clear() {
 // empty level, merging every smaller level with it. A query asks every level and the buffer.
 
 KdTreeNearest::KdTreeNearest(int dimension) : dim_(dimension) {
-  check(dimension >= 1 && dimension <= 255, "KdTreeNearest: dimension " +
-                                                std::to_string(dimension) +
-                                                " is outside 1..255");
+  check(dimension >= 1 && dimension <= 255,
+        "KdTreeNearest: dimension " + std::to_string(dimension) + " is outside 1..255");
   buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize) * static_cast<std::size_t>(dim_));
   buffer_ids_.reserve(kBufferSize);
 }
@@ -114,23 +113,24 @@ void KdTreeNearest::build_range(StaticTree& tree, std::vector<Index>& order,
     }
   }
   const int mid = (lo + hi) / 2;
-  std::nth_element(order.begin() + lo, order.begin() + mid, order.begin() + hi,
-                   [&](Index a, Index b) {
-                     return keys[static_cast<std::size_t>(a) * dim + static_cast<std::size_t>(axis)] <
-                            keys[static_cast<std::size_t>(b) * dim + static_cast<std::size_t>(axis)];
-                   });
+  std::nth_element(
+      order.begin() + lo, order.begin() + mid, order.begin() + hi, [&](Index a, Index b) {
+        return keys[static_cast<std::size_t>(a) * dim + static_cast<std::size_t>(axis)] <
+               keys[static_cast<std::size_t>(b) * dim + static_cast<std::size_t>(axis)];
+      });
   tree.split_axis[static_cast<std::size_t>(mid)] = static_cast<std::uint8_t>(axis);
   build_range(tree, order, keys, lo, mid);
   build_range(tree, order, keys, mid + 1, hi);
 }
 
-void KdTreeNearest::search(const StaticTree& tree, const Real* query, int lo, int hi,
-                           Real& best_d2, Index& best_id) const {
+void KdTreeNearest::search(const StaticTree& tree, const Real* query, int lo, int hi, Real& best_d2,
+                           Index& best_id) const {
   const auto dim = static_cast<std::size_t>(dim_);
   const StateView q{query, dim};
   if (hi - lo <= kLeafSize) {
     for (int i = lo; i < hi; ++i) {
-      const Real d2 = squared_distance(q, {tree.keys.data() + static_cast<std::size_t>(i) * dim, dim});
+      const Real d2 =
+          squared_distance(q, {tree.keys.data() + static_cast<std::size_t>(i) * dim, dim});
       if (d2 < best_d2) {
         best_d2 = d2;
         best_id = tree.ids[static_cast<std::size_t>(i)];

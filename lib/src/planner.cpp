@@ -61,7 +61,8 @@ PlannerResult Planner::solve(const Budget& budget) {
     counters_.total_seconds += std::chrono::duration<double>(now - last).count();
     last = now;
     if (outcome == StepOutcome::kSolved || !start_valid_) break;
-    if (budget.max_seconds > 0.0 && std::chrono::duration<double>(now - t0).count() >= budget.max_seconds)
+    if (budget.max_seconds > 0.0 &&
+        std::chrono::duration<double>(now - t0).count() >= budget.max_seconds)
       break;
   }
   return result();

@@ -13,8 +13,8 @@ void Problem::validate() const {
   check(static_cast<int>(start.size()) == state_space->dimension(),
         "Problem.start: has " + std::to_string(start.size()) + " values; the state space has " +
             std::to_string(state_space->dimension()));
-  check(min_control_steps >= 1, "Problem.min_control_steps = " +
-                                    std::to_string(min_control_steps) + ": expected >= 1");
+  check(min_control_steps >= 1,
+        "Problem.min_control_steps = " + std::to_string(min_control_steps) + ": expected >= 1");
   check(max_control_steps >= min_control_steps,
         "Problem.max_control_steps = " + std::to_string(max_control_steps) +
             ": expected >= min_control_steps (" + std::to_string(min_control_steps) + ")");

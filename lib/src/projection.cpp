@@ -16,8 +16,8 @@ CoordinateProjection::CoordinateProjection(std::vector<int> coords, std::vector<
   for (std::size_t i = 0; i < k; ++i) {
     check(coords_[i] >= 0, "CoordinateProjection.coords[" + std::to_string(i) +
                                "] = " + std::to_string(coords_[i]) + ": expected >= 0");
-    check(weights_[i] > 0.0, "CoordinateProjection.weights[" + std::to_string(i) +
-                                 "]: expected a positive weight");
+    check(weights_[i] > 0.0,
+          "CoordinateProjection.weights[" + std::to_string(i) + "]: expected a positive weight");
     check(low[i] < high[i], "CoordinateProjection: low[" + std::to_string(i) +
                                 "] must be below high[" + std::to_string(i) + "]");
     low_.push_back(weights_[i] * low[i]);

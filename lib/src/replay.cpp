@@ -10,16 +10,15 @@ namespace physplan {
 ReplayReport replay(const Problem& problem, const ControlPath& path, ReplayMode mode) {
   ReplayReport report;
   const int dim = problem.state_space->dimension();
-  check(path.state_dimension == dim, "replay: the path's state dimension (" +
-                                         std::to_string(path.state_dimension) +
-                                         ") differs from the problem's (" +
-                                         std::to_string(dim) + ")");
+  check(path.state_dimension == dim,
+        "replay: the path's state dimension (" + std::to_string(path.state_dimension) +
+            ") differs from the problem's (" + std::to_string(dim) + ")");
   check(static_cast<int>(path.states.size()) == (path.segment_count() + 1) * dim,
         "replay: the path holds " + std::to_string(path.states.size()) +
             " state values; expected (segments + 1) * dimension");
 
-  report.starts_at_start = std::equal(problem.start.begin(), problem.start.end(),
-                                      path.states.begin());
+  report.starts_at_start =
+      std::equal(problem.start.begin(), problem.start.end(), path.states.begin());
   std::vector<Real> current(path.states.begin(), path.states.begin() + dim);
   std::vector<Real> next(static_cast<std::size_t>(dim));
   for (int i = 0; i < path.segment_count(); ++i) {
@@ -39,7 +38,8 @@ ReplayReport replay(const Problem& problem, const ControlPath& path, ReplayMode 
     }
     const StateView stored_next = path.state(i + 1);
     for (int c = 0; c < dim; ++c)
-      report.max_state_error = std::max(report.max_state_error, std::fabs(next[c] - stored_next[c]));
+      report.max_state_error =
+          std::max(report.max_state_error, std::fabs(next[c] - stored_next[c]));
     std::swap(current, next);
   }
   report.final_goal_distance = problem.goal->distance(current);

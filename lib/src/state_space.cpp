@@ -7,7 +7,9 @@ namespace physplan {
 
 StateSpace::StateSpace(std::vector<Real> low, std::vector<Real> high, CoordinateProjection metric,
                        std::vector<std::string> names)
-    : low_(std::move(low)), high_(std::move(high)), metric_(std::move(metric)),
+    : low_(std::move(low)),
+      high_(std::move(high)),
+      metric_(std::move(metric)),
       names_(std::move(names)) {
   check(!low_.empty(), "StateSpace: expected at least one coordinate");
   check(low_.size() == high_.size(), "StateSpace: low and high bounds differ in length");
@@ -43,7 +45,8 @@ Real StateSpace::distance(StateView a, StateView b) const {
 }
 
 void StateSpace::sample_metric(Rng& rng, MutableStateView key) const {
-  for (int i = 0; i < metric_.dimension(); ++i) key[i] = rng.uniform(metric_.low(i), metric_.high(i));
+  for (int i = 0; i < metric_.dimension(); ++i)
+    key[i] = rng.uniform(metric_.low(i), metric_.high(i));
 }
 
 }  // namespace physplan

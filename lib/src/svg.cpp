@@ -29,8 +29,8 @@ void Svg::rect(Real x0, Real y0, Real x1, Real y1, const std::string& style) {
 }
 
 void Svg::circle(Real cx, Real cy, Real r, const std::string& style) {
-  body_ += "<circle cx=\"" + num(px(cx)) + "\" cy=\"" + num(py(cy)) + "\" r=\"" +
-           num(r * scale_) + "\" " + style + "/>\n";
+  body_ += "<circle cx=\"" + num(px(cx)) + "\" cy=\"" + num(py(cy)) + "\" r=\"" + num(r * scale_) +
+           "\" " + style + "/>\n";
 }
 
 void Svg::line(Real x0, Real y0, Real x1, Real y1, const std::string& style) {

@@ -25,7 +25,7 @@ Real median_of_sorted(const std::vector<Real>& v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-Real binomial_cdf_half(int k, int n) {  // P(X <= k), X ~ Binomial(n, 1/2)
+Real binomial_cdf_half(int k, int n) {      // P(X <= k), X ~ Binomial(n, 1/2)
   Real sum = 0.0, term = std::pow(0.5, n);  // C(n, 0) / 2^n
   for (int i = 0; i <= k; ++i) {
     sum += term;
@@ -39,8 +39,9 @@ Real normal_cdf(Real z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 }  // namespace
 
 Statistics describe(std::vector<Real> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](Real v) { return !std::isfinite(v); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](Real v) { return !std::isfinite(v); }),
+      values.end());
   Statistics s;
   s.n = static_cast<int>(values.size());
   if (s.n == 0) return s;

@@ -5,8 +5,9 @@ namespace physplan::metrics {
 
 Trajectory record(const Problem& problem, const ControlPath& path, RobotLayout layout) {
   const int dim = problem.state_space->dimension();
-  check(path.state_dimension == dim, "metrics::record: the path's state dimension differs from "
-                                     "the problem's");
+  check(path.state_dimension == dim,
+        "metrics::record: the path's state dimension differs from "
+        "the problem's");
   Trajectory t;
   t.dt = problem.step_size();
   std::vector<Real> current(path.states.begin(), path.states.begin() + dim), next(dim);

@@ -115,8 +115,8 @@ ContactGenerator::ContactGenerator(const Scene& scene) : impl_(std::make_unique<
     // A fixed body stands on the floor at its pose, forever.
     BodyPose pose;
     pose.position = {body.x, body.y, body.rest_z()};
-    pose.rotation = Eigen::AngleAxisd(body.yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ())
-                        .toRotationMatrix();
+    pose.rotation =
+        Eigen::AngleAxisd(body.yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     Impl::Fixed f{static_cast<int>(i), std::move(shape), to_fcl(pose), {}};
     if (body.shape == Shape::kSphere) {
       f.box = {pose.position.array() - body.radius, pose.position.array() + body.radius};
@@ -169,15 +169,15 @@ void ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Cont
     if (shape.corners.empty()) {
       const double bottom = p.z() - shape.bounding_radius;
       if (bottom < kFloorMargin)
-        out.push_back(Contact{id(s), kFloorId, {p.x(), p.y(), bottom}, down,
-                              std::max(0.0, -bottom)});
+        out.push_back(
+            Contact{id(s), kFloorId, {p.x(), p.y(), bottom}, down, std::max(0.0, -bottom)});
       continue;
     }
     if (box[s].lo.z() >= kFloorMargin) continue;  // far above the floor
     for (const Eigen::Vector3d& c : shape.corners) {
       const Eigen::Vector3d w = poses[s].rotation * c + p;
-      if (w.z() < kFloorMargin) out.push_back(Contact{id(s), kFloorId, w, down,
-                                                      std::max(0.0, -w.z())});
+      if (w.z() < kFloorMargin)
+        out.push_back(Contact{id(s), kFloorId, w, down, std::max(0.0, -w.z())});
     }
   }
 }

@@ -37,8 +37,7 @@ FreePathResult find_free_path(const Scene& scene, double cell) {
   // Step 2: breadth-first search from the grid point nearest the start.
   const int si = static_cast<int>(std::lround((scene.robot.start.x() - out.x0) / cell));
   const int sj = static_cast<int>(std::lround((scene.robot.start.y() - out.y0) / cell));
-  if (si < 0 || sj < 0 || si >= out.columns || sj >= out.rows || !out.free[at(si, sj)])
-    return out;
+  if (si < 0 || sj < 0 || si >= out.columns || sj >= out.rows || !out.free[at(si, sj)]) return out;
   out.start_free = true;
   std::queue<std::pair<int, int>> open;
   open.emplace(si, sj);

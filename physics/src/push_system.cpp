@@ -3,6 +3,7 @@
 #include "physplan/physics/push_system.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 namespace physplan::physics {
@@ -39,6 +40,95 @@ std::unique_ptr<StateSpace> make_state_space(const Scene& scene) {
   CoordinateProjection metric({0, 1}, {1.0, 1.0}, {b.x[0], b.y[0]}, {b.x[1], b.y[1]});
   return std::make_unique<StateSpace>(std::move(low), std::move(high), std::move(metric),
                                       std::move(names));
+}
+
+// The scene's fingerprint (Problem::environment_key): FNV-1a over every number, enum and string
+// of the scene but its file name, description and line numbers, SplitMix64-finalised. It covers
+// more than validity reads (masses, friction, the goal), which only makes equal keys rarer.
+class SceneHasher {
+ public:
+  void add(double v) { add_bits(static_cast<std::uint64_t>(std::bit_cast<std::int64_t>(v))); }
+  void add(int v) { add_bits(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
+  void add(std::size_t v) { add_bits(static_cast<std::uint64_t>(v)); }
+  void add(bool v) { add_bits(v ? 1 : 0); }
+  void add(const std::string& text) {
+    add(text.size());
+    for (const char c : text) byte(static_cast<unsigned char>(c));
+  }
+  void add(const Eigen::Vector2d& v) {
+    add(v.x());
+    add(v.y());
+  }
+  void add(const Eigen::Vector3d& v) {
+    add(v.x());
+    add(v.y());
+    add(v.z());
+  }
+  void add(const std::array<double, 2>& range) {
+    add(range[0]);
+    add(range[1]);
+  }
+  std::uint64_t key() const {
+    std::uint64_t z = h_;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return z == 0 ? 1 : z;  // 0 would mean "unknown"
+  }
+
+ private:
+  void byte(unsigned char b) { h_ = (h_ ^ b) * 1099511628211ULL; }
+  void add_bits(std::uint64_t bits) {
+    for (int i = 0; i < 8; ++i) byte(static_cast<unsigned char>(bits >> (8 * i)));
+  }
+  std::uint64_t h_ = 1469598103934665603ULL;
+};
+
+std::uint64_t scene_key(const Scene& scene) {
+  SceneHasher h;
+  const WorldSpec& w = scene.world;
+  h.add(w.gravity);
+  for (const double v : {w.ode_step, w.erp, w.cfm, w.contact_erp, w.contact_cfm, w.default_mu})
+    h.add(v);
+  h.add(static_cast<int>(w.solver));
+  h.add(w.solver_iterations);
+  h.add(w.max_contacts_per_pair);
+  h.add(w.sleep_resting_bodies);
+  h.add(w.friction.size());
+  for (const FrictionPair& f : w.friction) {
+    h.add(f.a);
+    h.add(f.b);
+    h.add(f.mu);
+  }
+  h.add(scene.robot.radius);
+  h.add(scene.robot.mass);
+  h.add(scene.robot.start);
+  h.add(scene.robot.material);
+  h.add(scene.goal.position);
+  h.add(scene.goal.radius);
+  h.add(scene.bodies.size());
+  for (const BodySpec& b : scene.bodies) {
+    h.add(b.name);
+    h.add(static_cast<int>(b.shape));
+    h.add(b.size);
+    for (const double v : {b.radius, b.height, b.x, b.y, b.yaw_deg, b.mass}) h.add(v);
+    h.add(b.polygon.size());
+    for (const Eigen::Vector2d& p : b.polygon) h.add(p);
+    h.add(static_cast<int>(b.category));
+    h.add(static_cast<int>(b.axis));
+    h.add(static_cast<int>(b.axis_frame));
+    h.add(b.material);
+  }
+  const StateBounds& sb = scene.bounds;
+  for (const auto& range : {sb.x, sb.y, sb.z, sb.linear_velocity, sb.angular_velocity})
+    h.add(range);
+  const PlanningDefaults& p = scene.planning;
+  h.add(p.control_bounds);
+  h.add(p.propagation_step);
+  h.add(p.min_control_steps);
+  h.add(p.max_control_steps);
+  h.add(p.goal_bias);
+  return h.key();
 }
 
 }  // namespace
@@ -127,7 +217,8 @@ PushSystem::PushSystem(const Scene& scene)
                 {scene_.planning.control_bounds[1], scene_.planning.control_bounds[1]}),
       goal_({0, 1}, {scene_.goal.position.x(), scene_.goal.position.y()}, scene_.goal.radius,
             {0, 1}, 2),
-      propagator_(std::make_unique<PushPropagator>(scene_, *space_)) {
+      propagator_(std::make_unique<PushPropagator>(scene_, *space_)),
+      environment_key_(scene_key(scene_)) {
   start_ = world().initial_state();
 }
 
@@ -140,6 +231,7 @@ Problem PushSystem::problem() {
   p.start = start_;
   p.min_control_steps = scene_.planning.min_control_steps;
   p.max_control_steps = scene_.planning.max_control_steps;
+  p.environment_key = propagator_->validator() == nullptr ? environment_key_ : 0;
   return p;
 }
 

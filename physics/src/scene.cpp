@@ -76,8 +76,8 @@ class Reader {
       const std::string& name = key.Scalar();
       const std::string where = field.empty() ? name : field + "." + name;
       if (!seen.insert(name).second) fail(key, where, "field given twice");
-      const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                     [&](const char* a) { return name == a; });
+      const bool known =
+          std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; });
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
@@ -135,9 +135,9 @@ class Reader {
   std::vector<double> numbers(const YAML::Node& node, const std::string& field,
                               std::size_t n) const {
     if (!node.IsSequence() || node.size() != n)
-      fail(node, field, "expected a list of " + std::to_string(n) + " numbers, got " +
-                            (node.IsSequence() ? "a list of " + std::to_string(node.size())
-                                               : describe(node)));
+      fail(node, field,
+           "expected a list of " + std::to_string(n) + " numbers, got " +
+               (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
     std::vector<double> out;
     for (std::size_t i = 0; i < n; ++i)
       out.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
@@ -147,8 +147,9 @@ class Reader {
   std::array<double, 2> interval(const YAML::Node& node, const std::string& field) const {
     const std::vector<double> v = numbers(node, field, 2);
     if (!(v[0] < v[1]))
-      fail(node, field, "expected [low, high] with low < high, got [" + format_number(v[0]) +
-                            ", " + format_number(v[1]) + "]");
+      fail(node, field,
+           "expected [low, high] with low < high, got [" + format_number(v[0]) + ", " +
+               format_number(v[1]) + "]");
     return {v[0], v[1]};
   }
 
@@ -163,8 +164,9 @@ class Reader {
 
 void parse_world(const Reader& r, const YAML::Node& node, WorldSpec& world) {
   const std::string f = "world";
-  r.expect_keys(node, f, {"gravity", "ode_step", "solver", "solver_iterations", "erp", "cfm",
-                          "sleep_resting_bodies", "contact", "friction"});
+  r.expect_keys(node, f,
+                {"gravity", "ode_step", "solver", "solver_iterations", "erp", "cfm",
+                 "sleep_resting_bodies", "contact", "friction"});
   if (node["gravity"]) {
     const auto g = r.numbers(node["gravity"], f + ".gravity", 3);
     world.gravity = {g[0], g[1], g[2]};
@@ -172,9 +174,12 @@ void parse_world(const Reader& r, const YAML::Node& node, WorldSpec& world) {
   if (node["ode_step"]) world.ode_step = r.positive(node["ode_step"], f + ".ode_step");
   if (node["solver"]) {
     const std::string s = r.text(node["solver"], f + ".solver");
-    if (s == "step") world.solver = Solver::kStep;
-    else if (s == "quick_step") world.solver = Solver::kQuickStep;
-    else r.fail(node["solver"], f + ".solver", "expected step or quick_step, got '" + s + "'");
+    if (s == "step")
+      world.solver = Solver::kStep;
+    else if (s == "quick_step")
+      world.solver = Solver::kQuickStep;
+    else
+      r.fail(node["solver"], f + ".solver", "expected step or quick_step, got '" + s + "'");
   }
   if (node["solver_iterations"]) {
     world.solver_iterations = r.integer(node["solver_iterations"], f + ".solver_iterations");
@@ -183,7 +188,8 @@ void parse_world(const Reader& r, const YAML::Node& node, WorldSpec& world) {
   }
   if (node["erp"]) world.erp = r.positive(node["erp"], f + ".erp");
   if (node["sleep_resting_bodies"])
-    world.sleep_resting_bodies = r.boolean(node["sleep_resting_bodies"], f + ".sleep_resting_bodies");
+    world.sleep_resting_bodies =
+        r.boolean(node["sleep_resting_bodies"], f + ".sleep_resting_bodies");
   if (node["cfm"]) world.cfm = r.non_negative(node["cfm"], f + ".cfm");
   if (YAML::Node c = node["contact"]) {
     const std::string fc = f + ".contact";
@@ -211,8 +217,7 @@ void parse_world(const Reader& r, const YAML::Node& node, WorldSpec& world) {
         r.expect_keys(p, fp, {"between", "mu"});
         const YAML::Node between = r.required(p, "between", fp);
         if (!between.IsSequence() || between.size() != 2)
-          r.fail(between, fp + ".between", "expected two material names, got " +
-                                               describe(between));
+          r.fail(between, fp + ".between", "expected two material names, got " + describe(between));
         FrictionPair pair;
         pair.a = r.text(between[0], fp + ".between[0]");
         pair.b = r.text(between[1], fp + ".between[1]");
@@ -269,8 +274,10 @@ bool is_strictly_convex(const std::vector<Eigen::Vector2d>& poly) {
     const double cross = a.x() * b.y() - a.y() * b.x();
     if (cross == 0.0) return false;
     const int s = cross > 0.0 ? 1 : -1;
-    if (sign == 0) sign = s;
-    else if (s != sign) return false;
+    if (sign == 0)
+      sign = s;
+    else if (s != sign)
+      return false;
   }
   return true;
 }
@@ -287,17 +294,22 @@ BodySpec parse_body(const Reader& r, const YAML::Node& node, std::size_t index) 
   body.line = r.line(node);
   r.expect_map(node, f);
   if (node["name"] && node["name"].IsScalar()) f = "bodies[" + node["name"].Scalar() + "]";
-  r.expect_keys(node, f, {"name", "shape", "size", "radius", "circumradius", "height", "vertices",
-                          "pose", "mass", "category", "axis", "axis_frame", "material"});
+  r.expect_keys(node, f,
+                {"name", "shape", "size", "radius", "circumradius", "height", "vertices", "pose",
+                 "mass", "category", "axis", "axis_frame", "material"});
   body.name = r.text(r.required(node, "name", f), f + ".name");
 
   // Category first: it decides which of the other fields are required.
   const YAML::Node cat = r.required(node, "category", f);
   const std::string c = r.text(cat, f + ".category");
-  if (c == "fixed") body.category = Category::kFixed;
-  else if (c == "free") body.category = Category::kFree;
-  else if (c == "constrained") body.category = Category::kConstrained;
-  else r.fail(cat, f + ".category", "expected fixed, free or constrained, got '" + c + "'");
+  if (c == "fixed")
+    body.category = Category::kFixed;
+  else if (c == "free")
+    body.category = Category::kFree;
+  else if (c == "constrained")
+    body.category = Category::kConstrained;
+  else
+    r.fail(cat, f + ".category", "expected fixed, free or constrained, got '" + c + "'");
 
   // Shape and its size fields: exactly the ones the shape uses.
   const YAML::Node shape_node = r.required(node, "shape", f);
@@ -333,15 +345,16 @@ BodySpec parse_body(const Reader& r, const YAML::Node& node, std::size_t index) 
     body.height = r.positive(r.required(node, "height", f), f + ".height");
     const YAML::Node verts = r.required(node, "vertices", f);
     if (!verts.IsSequence() || verts.size() < 3)
-      r.fail(verts, f + ".vertices", "expected a list of at least 3 [x, y] points, got " +
-                                         describe(verts));
+      r.fail(verts, f + ".vertices",
+             "expected a list of at least 3 [x, y] points, got " + describe(verts));
     for (std::size_t i = 0; i < verts.size(); ++i) {
       const auto p = r.numbers(verts[i], f + ".vertices[" + std::to_string(i) + "]", 2);
       body.polygon.emplace_back(p[0], p[1]);
     }
     if (!is_strictly_convex(body.polygon))
-      r.fail(verts, f + ".vertices", "expected the corners of a convex polygon, in order, "
-                                     "without repeated or collinear points");
+      r.fail(verts, f + ".vertices",
+             "expected the corners of a convex polygon, in order, "
+             "without repeated or collinear points");
   } else if (s == "sphere") {
     body.shape = Shape::kSphere;
     forbid({"size", "circumradius", "height", "vertices"});
@@ -385,25 +398,31 @@ BodySpec parse_body(const Reader& r, const YAML::Node& node, std::size_t index) 
   if (body.movable()) {
     body.mass = r.positive(r.required(node, "mass", f), f + ".mass");
   } else if (node["mass"]) {
-    r.fail(node["mass"], f + ".mass", "a fixed body has no mass (remove it, or make the body "
-                                      "free or constrained)");
+    r.fail(node["mass"], f + ".mass",
+           "a fixed body has no mass (remove it, or make the body "
+           "free or constrained)");
   }
 
   if (body.category == Category::kConstrained) {
     const YAML::Node axis = r.required(node, "axis", f);
     const std::string a = r.text(axis, f + ".axis");
-    if (a == "x") body.axis = Axis::kX;
-    else if (a == "y") body.axis = Axis::kY;
-    else r.fail(axis, f + ".axis", "expected x or y, got '" + a + "'");
+    if (a == "x")
+      body.axis = Axis::kX;
+    else if (a == "y")
+      body.axis = Axis::kY;
+    else
+      r.fail(axis, f + ".axis", "expected x or y, got '" + a + "'");
     const YAML::Node frame = r.required(node, "axis_frame", f);
     const std::string fr = r.text(frame, f + ".axis_frame");
-    if (fr == "world") body.axis_frame = AxisFrame::kWorld;
-    else if (fr == "body") body.axis_frame = AxisFrame::kBody;
-    else r.fail(frame, f + ".axis_frame", "expected world or body, got '" + fr + "'");
+    if (fr == "world")
+      body.axis_frame = AxisFrame::kWorld;
+    else if (fr == "body")
+      body.axis_frame = AxisFrame::kBody;
+    else
+      r.fail(frame, f + ".axis_frame", "expected world or body, got '" + fr + "'");
   } else {
     for (const char* k : {"axis", "axis_frame"})
-      if (node[k])
-        r.fail(node[k], f + "." + k, "only a constrained body has an allowed axis");
+      if (node[k]) r.fail(node[k], f + "." + k, "only a constrained body has an allowed axis");
   }
 
   body.material = node["material"] ? r.text(node["material"], f + ".material")
@@ -417,23 +436,23 @@ void parse_bounds(const Reader& r, const YAML::Node& node, StateBounds& b) {
   if (node["x"]) b.x = r.interval(node["x"], f + ".x");
   if (node["y"]) b.y = r.interval(node["y"], f + ".y");
   if (node["z"]) b.z = r.interval(node["z"], f + ".z");
-  if (node["linear_velocity"]) b.linear_velocity = r.interval(node["linear_velocity"],
-                                                               f + ".linear_velocity");
-  if (node["angular_velocity"]) b.angular_velocity = r.interval(node["angular_velocity"],
-                                                                 f + ".angular_velocity");
+  if (node["linear_velocity"])
+    b.linear_velocity = r.interval(node["linear_velocity"], f + ".linear_velocity");
+  if (node["angular_velocity"])
+    b.angular_velocity = r.interval(node["angular_velocity"], f + ".angular_velocity");
 }
 
 void parse_planning(const Reader& r, const YAML::Node& node, PlanningDefaults& p) {
   const std::string f = "planning";
   r.expect_keys(node, f, {"control_bounds", "propagation_step", "control_steps", "goal_bias"});
-  if (node["control_bounds"]) p.control_bounds = r.interval(node["control_bounds"],
-                                                             f + ".control_bounds");
-  if (node["propagation_step"]) p.propagation_step = r.positive(node["propagation_step"],
-                                                                f + ".propagation_step");
+  if (node["control_bounds"])
+    p.control_bounds = r.interval(node["control_bounds"], f + ".control_bounds");
+  if (node["propagation_step"])
+    p.propagation_step = r.positive(node["propagation_step"], f + ".propagation_step");
   if (YAML::Node steps = node["control_steps"]) {
     if (!steps.IsSequence() || steps.size() != 2)
-      r.fail(steps, f + ".control_steps", "expected [min, max] whole numbers, got " +
-                                              describe(steps));
+      r.fail(steps, f + ".control_steps",
+             "expected [min, max] whole numbers, got " + describe(steps));
     p.min_control_steps = r.integer(steps[0], f + ".control_steps[0]");
     p.max_control_steps = r.integer(steps[1], f + ".control_steps[1]");
     if (p.min_control_steps < 1 || p.max_control_steps < p.min_control_steps)
@@ -446,9 +465,7 @@ void parse_planning(const Reader& r, const YAML::Node& node, PlanningDefaults& p
   }
 }
 
-bool inside(const std::array<double, 2>& range, double v) {
-  return v >= range[0] && v <= range[1];
-}
+bool inside(const std::array<double, 2>& range, double v) { return v >= range[0] && v <= range[1]; }
 
 // The checks that need more than one field. `r` reports lines through body.line.
 void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_line) {
@@ -465,8 +482,8 @@ void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_l
            "expected a whole multiple of world.ode_step (" + format_number(w.ode_step) + ")");
 
   std::set<std::string> names;
-  std::set<std::string> materials = {"robot", "floor", "fixed", "free", "constrained",
-                                     scene.robot.material};
+  std::set<std::string> materials = {"robot", "floor",       "fixed",
+                                     "free",  "constrained", scene.robot.material};
   const StateBounds& b = scene.bounds;
   for (const BodySpec& body : scene.bodies) {
     const std::string f = "bodies[" + body.name + "]";
@@ -488,21 +505,23 @@ void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_l
     for (const std::string* m : {&w.friction[i].a, &w.friction[i].b})
       if (materials.count(*m) == 0)
         r.fail(1, "world.friction.pairs[" + std::to_string(i) + "]",
-               "unknown material '" + *m + "' (materials: robot, floor, the categories, and "
-               "every body's material)");
+               "unknown material '" + *m +
+                   "' (materials: robot, floor, the categories, and "
+                   "every body's material)");
 
   const Eigen::Vector2d start = scene.robot.start;
   if (!inside(b.x, start.x()) || !inside(b.y, start.y()))
     r.fail(start_line, "robot.start", "outside the state bounds");
   if (!inside(b.z, scene.robot.radius))
-    r.fail(start_line, "robot.radius", "resting on the floor the robot's centre is outside "
-                                       "state_bounds z");
+    r.fail(start_line, "robot.radius",
+           "resting on the floor the robot's centre is outside "
+           "state_bounds z");
   for (const BodySpec& body : scene.bodies)
     if (robot_overlaps(body, scene.robot.radius, start))
       r.fail(start_line, "robot.start",
              "the robot (radius " + format_number(scene.robot.radius) + ") at (" +
-                 format_number(start.x()) + ", " + format_number(start.y()) +
-                 ") overlaps body '" + body.name + "' (line " + std::to_string(body.line) + ")");
+                 format_number(start.x()) + ", " + format_number(start.y()) + ") overlaps body '" +
+                 body.name + "' (line " + std::to_string(body.line) + ")");
 
   const Eigen::Vector2d goal = scene.goal.position;
   if (!inside(b.x, goal.x()) || !inside(b.y, goal.y()))
@@ -518,8 +537,9 @@ void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_l
 Scene parse_document(const Reader& r, const YAML::Node& root) {
   Scene scene;
   scene.source = r.source();
-  r.expect_keys(root, "", {"length_unit", "description", "world", "robot", "goal", "bodies",
-                           "state_bounds", "planning"});
+  r.expect_keys(root, "",
+                {"length_unit", "description", "world", "robot", "goal", "bodies", "state_bounds",
+                 "planning"});
   scene.length_unit = r.text(r.required(root, "length_unit", ""), "length_unit");
   if (root["description"]) scene.description = r.text(root["description"], "description");
   if (root["world"]) parse_world(r, root["world"], scene.world);
@@ -528,8 +548,8 @@ Scene parse_document(const Reader& r, const YAML::Node& root) {
   const YAML::Node goal = r.required(root, "goal", "");
   parse_goal(r, goal, scene.goal);
   const YAML::Node bodies = r.required(root, "bodies", "");
-  if (!bodies.IsSequence()) r.fail(bodies, "bodies", "expected a list of bodies, got " +
-                                                          describe(bodies));
+  if (!bodies.IsSequence())
+    r.fail(bodies, "bodies", "expected a list of bodies, got " + describe(bodies));
   for (std::size_t i = 0; i < bodies.size(); ++i)
     scene.bodies.push_back(parse_body(r, bodies[i], i));
   if (root["state_bounds"]) parse_bounds(r, root["state_bounds"], scene.bounds);

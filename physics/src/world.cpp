@@ -53,9 +53,7 @@ dMass body_mass(const BodySpec& body) {
     case Shape::kBox:
       dMassSetBoxTotal(&m, body.mass, body.size.x(), body.size.y(), body.size.z());
       break;
-    case Shape::kSphere:
-      dMassSetSphereTotal(&m, body.mass, body.radius);
-      break;
+    case Shape::kSphere: dMassSetSphereTotal(&m, body.mass, body.radius); break;
     case Shape::kTriangularPrism:
     case Shape::kConvexPolygon: {
       // An extruded polygon centred on its centroid: area moments by the shoelace formulas.
@@ -68,13 +66,13 @@ dMass body_mass(const BodySpec& body) {
         area += cross / 2.0;
         ixx += cross * (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) / 12.0;
         iyy += cross * (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()) / 12.0;
-        ixy += cross * (a.x() * b.y() + 2 * a.x() * a.y() + 2 * b.x() * b.y() + b.x() * a.y()) /
-               24.0;
+        ixy +=
+            cross * (a.x() * b.y() + 2 * a.x() * a.y() + 2 * b.x() * b.y() + b.x() * a.y()) / 24.0;
       }
       const double h2 = body.height * body.height / 12.0;
       const double k = body.mass / area;
-      dMassSetParameters(&m, body.mass, 0, 0, 0, k * ixx + body.mass * h2,
-                         k * iyy + body.mass * h2, k * (ixx + iyy), -k * ixy, 0, 0);
+      dMassSetParameters(&m, body.mass, 0, 0, 0, k * ixx + body.mass * h2, k * iyy + body.mass * h2,
+                         k * (ixx + iyy), -k * ixy, 0, 0);
       break;
     }
   }
@@ -108,7 +106,7 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   dWorldSetERP(world_, w.erp);
   dWorldSetCFM(world_, w.cfm);
   dWorldSetQuickStepNumIterations(world_, w.solver_iterations);
-  dWorldSetAutoDisableFlag(world_, 0);   // a sleeping body would be state outside the vector
+  dWorldSetAutoDisableFlag(world_, 0);  // a sleeping body would be state outside the vector
   dWorldSetContactSurfaceLayer(world_, 0.0);
   contact_group_ = dJointGroupCreate(0);
 
@@ -272,8 +270,7 @@ void World::step(Real fx, Real fy) {
   // the first body (moving body 1 along it separates the pair): ours points from a to b, so it
   // is negated.
   auto body_of = [&](int who) -> dBodyID {  // null: a fixed body or the floor, static in ODE
-    return who == kRobotId ? bodies_[0] : who == kFloorId ? nullptr
-                                                          : body_of_scene_body_[who];
+    return who == kRobotId ? bodies_[0] : who == kFloorId ? nullptr : body_of_scene_body_[who];
   };
   for (const Contact& c : contacts_) {
     if (resting_id(c.a)) continue;  // only floor contacts: see is_resting()
@@ -312,7 +309,8 @@ void World::step(Real fx, Real fy) {
   if (lcp_failures != failures_before) ++solver_failures_;
   dJointGroupEmpty(contact_group_);
   for (int slot = 1; any_resting && slot < slot_count(); ++slot)
-    if (resting_[static_cast<std::size_t>(slot)]) dBodyEnable(bodies_[static_cast<std::size_t>(slot)]);
+    if (resting_[static_cast<std::size_t>(slot)])
+      dBodyEnable(bodies_[static_cast<std::size_t>(slot)]);
   for (dBodyID b : bodies_) set_canonical_quaternion(b, dBodyGetQuaternion(b));
   collide();
 }

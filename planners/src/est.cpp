@@ -55,9 +55,7 @@ Est::Est(const Problem& problem, const EstSettings& settings)
   goal_candidate_distances_.reserve(kGoalCandidates);
 }
 
-void Est::setup() {
-  add_milestone(kNoIndex, problem_.start, u_, 0);
-}
+void Est::setup() { add_milestone(kNoIndex, problem_.start, u_, 0); }
 
 StepOutcome Est::iterate() {
   // Step 1: select a milestone m: with probability goal_bias the goal candidate nearest the goal,

@@ -139,9 +139,11 @@ std::unique_ptr<Planner> make_syclop(const Problem& problem, Parameters& p,
                                      syclop::LowLevelKind low_level) {
   SyclopSettings s;
   s.goal_bias = p.get_real("goal_bias", s.goal_bias);
-  s.decomposition.grid_columns = syclop_int_setting(p, "grid_columns", s.decomposition.grid_columns);
+  s.decomposition.grid_columns =
+      syclop_int_setting(p, "grid_columns", s.decomposition.grid_columns);
   s.decomposition.grid_rows = syclop_int_setting(p, "grid_rows", s.decomposition.grid_rows);
-  s.decomposition.coverage_cells = syclop_int_setting(p, "coverage_cells", s.decomposition.coverage_cells);
+  s.decomposition.coverage_cells =
+      syclop_int_setting(p, "coverage_cells", s.decomposition.coverage_cells);
   s.decomposition.free_volume_samples =
       syclop_int_setting(p, "free_volume_samples", s.decomposition.free_volume_samples);
   s.prob_shortest_path = p.get_real("prob_shortest_path", s.prob_shortest_path);
@@ -196,8 +198,8 @@ void register_planner(PlannerEntry entry) {
   Registry& r = registry();
   std::lock_guard lock(r.mutex);
   for (const PlannerEntry& e : r.entries)
-    check(e.name != entry.name, "register_planner: a planner named '" + entry.name +
-                                    "' is already registered");
+    check(e.name != entry.name,
+          "register_planner: a planner named '" + entry.name + "' is already registered");
   r.entries.push_back(std::move(entry));
 }
 
@@ -223,8 +225,8 @@ const PlannerEntry& planner_entry(std::string_view name) {
     if (e.name == name) return e;
   std::string list;
   for (const PlannerEntry& e : r.entries) list += (list.empty() ? "" : ", ") + e.name;
-  throw std::invalid_argument("unknown planner '" + std::string(name) + "'; known planners: " +
-                              list);
+  throw std::invalid_argument("unknown planner '" + std::string(name) +
+                              "'; known planners: " + list);
 }
 
 std::unique_ptr<Planner> make_planner(std::string_view name, const Problem& problem,

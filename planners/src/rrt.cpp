@@ -9,8 +9,8 @@ namespace physplan {
 void RrtSettings::validate() const {
   check(goal_bias >= 0.0 && goal_bias <= 1.0,
         "RrtSettings.goal_bias = " + std::to_string(goal_bias) + ": expected a value in [0, 1]");
-  check(control_samples >= 1, "RrtSettings.control_samples = " + std::to_string(control_samples) +
-                                  ": expected >= 1");
+  check(control_samples >= 1,
+        "RrtSettings.control_samples = " + std::to_string(control_samples) + ": expected >= 1");
 }
 
 namespace {

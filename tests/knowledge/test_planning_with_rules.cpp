@@ -51,7 +51,8 @@ TEST_P(WithRules, RrtSolvesAndTheSolutionReplaysWithNoRuleBroken) {
   EXPECT_TRUE(p.replay_with_rules.ok()) << "broken: " << p.first_broken_rule;
   EXPECT_EQ(p.replay_with_rules.max_state_error, 0.0);  // bit for bit
 }
-INSTANTIATE_TEST_SUITE_P(PaperScenes, WithRules, ::testing::Values("paper_a", "paper_b", "paper_c"));
+INSTANTIATE_TEST_SUITE_P(PaperScenes, WithRules,
+                         ::testing::Values("paper_a", "paper_b", "paper_c"));
 
 TEST(WithRules, TheAxisRuleRejectsStepsOnTheConstrainedScenes) {
   for (const char* scene : {"paper_b", "paper_c"}) {

@@ -59,7 +59,8 @@ TEST_F(SceneB, AbstractKnowledgeNamesTheDoorItsAxisAndItsFaces) {
   // the world are the manipulation regions.
   EXPECT_NEAR(std::fabs(b.axis_body.x()), 1.0, 1e-12);
   ASSERT_EQ(b.regions.size(), 2u);
-  for (const ManipulationRegion& r : b.regions) EXPECT_NEAR(std::fabs(r.outward_body.x()), 1.0, 1e-9);
+  for (const ManipulationRegion& r : b.regions)
+    EXPECT_NEAR(std::fabs(r.outward_body.x()), 1.0, 1e-9);
   EXPECT_EQ(knowledge.goal_occupied_by, -1);
   EXPECT_NE(knowledge.describe().find("door: constrained"), std::string::npos);
 }
@@ -90,8 +91,8 @@ TEST_F(SceneB, DoorMayMoveAlongItsAxisButNotAcrossOrTurn) {
   // Turn the door by 20 deg about z (quaternion w, x, y, z).
   const double half = 20.0 * M_PI / 360.0;
   const std::vector<Real> q0(state.begin() + o + 3, state.begin() + o + 7);
-  const Eigen::Quaterniond turned =
-      Eigen::Quaterniond(std::cos(half), 0, 0, std::sin(half)) * Eigen::Quaterniond(q0[0], q0[1], q0[2], q0[3]);
+  const Eigen::Quaterniond turned = Eigen::Quaterniond(std::cos(half), 0, 0, std::sin(half)) *
+                                    Eigen::Quaterniond(q0[0], q0[1], q0[2], q0[3]);
   state[static_cast<std::size_t>(o + 3)] = turned.w();
   state[static_cast<std::size_t>(o + 4)] = turned.x();
   state[static_cast<std::size_t>(o + 5)] = turned.y();
@@ -108,8 +109,8 @@ TEST_F(SceneB, TouchingAFixedBodyFails) {
 
 TEST_F(SceneB, FreeCubesMayBePushedFromAnywhere) {
   const int cube = system.scene().find_body("cube2");
-  for (const Eigen::Vector3d& n : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0),
-                                  Eigen::Vector3d(0, -1, 0.3)})
+  for (const Eigen::Vector3d& n :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0, -1, 0.3)})
     EXPECT_TRUE(step_ok({robot_touches(cube, n)}));
 }
 
@@ -151,7 +152,8 @@ TEST_F(SceneB, AUserRuleIsAFewLines) {
                       [](const InstantiatedKnowledge& now) {
                         for (const BodyKnowledge& b : now.abstract().bodies) {
                           if (b.category != physics::Category::kFree) continue;
-                          const double d = (now.motion(b.body).position - now.abstract().goal_position).norm();
+                          const double d =
+                              (now.motion(b.body).position - now.abstract().goal_position).norm();
                           if (d < now.abstract().goal_radius + 10.0)
                             return Verdict::fail("'" + b.name + "' entered the goal region");
                         }

@@ -13,9 +13,9 @@ namespace physplan {
 namespace {
 
 StateSpace planar_space() {
-  return StateSpace({0, 0, -1, -1}, {10, 10, 1, 1},
-                    CoordinateProjection({0, 1, 2, 3}, {1, 1, 0.5, 0.5}, {0, 0, -1, -1},
-                                         {10, 10, 1, 1}));
+  return StateSpace(
+      {0, 0, -1, -1}, {10, 10, 1, 1},
+      CoordinateProjection({0, 1, 2, 3}, {1, 1, 0.5, 0.5}, {0, 0, -1, -1}, {10, 10, 1, 1}));
 }
 
 TEST(StateSpace, DistanceIsWeightedEuclideanInTheMetric) {

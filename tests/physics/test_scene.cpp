@@ -26,21 +26,21 @@ std::string error_of(const std::string& text) {
 
 // A valid scene to break in one place. Line numbers matter: see the tests below.
 const std::string kGood =
-    "length_unit: mm\n"               // 1
-    "robot:\n"                        // 2
-    "  radius: 10\n"                  // 3
-    "  mass: 1\n"                     // 4
-    "  start: [-50, 0]\n"             // 5
-    "goal:\n"                         // 6
-    "  position: [50, 0]\n"           // 7
-    "  radius: 10\n"                  // 8
-    "bodies:\n"                       // 9
-    "  - name: box1\n"                // 10
-    "    shape: box\n"                // 11
-    "    size: [20, 20, 20]\n"        // 12
-    "    pose: [0, 50, 0]\n"          // 13
-    "    mass: 0.5\n"                 // 14
-    "    category: free\n";           // 15
+    "length_unit: mm\n"         // 1
+    "robot:\n"                  // 2
+    "  radius: 10\n"            // 3
+    "  mass: 1\n"               // 4
+    "  start: [-50, 0]\n"       // 5
+    "goal:\n"                   // 6
+    "  position: [50, 0]\n"     // 7
+    "  radius: 10\n"            // 8
+    "bodies:\n"                 // 9
+    "  - name: box1\n"          // 10
+    "    shape: box\n"          // 11
+    "    size: [20, 20, 20]\n"  // 12
+    "    pose: [0, 50, 0]\n"    // 13
+    "    mass: 0.5\n"           // 14
+    "    category: free\n";     // 15
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -84,16 +84,22 @@ TEST(SceneLoader, RejectsMissingFieldAtItsParent) {
 TEST(SceneLoader, RejectsStartInsideABody) {
   const std::string e = error_of(replace(kGood, "pose: [0, 50, 0]", "pose: [-45, 5, 0]"));
   EXPECT_EQ(e.rfind("t.yaml:5: robot.start: the robot (radius 10) at (-50, 0) overlaps body "
-                    "'box1' (line 10)", 0), 0u) << e;
+                    "'box1' (line 10)",
+                    0),
+            0u)
+      << e;
 }
 
 TEST(SceneLoader, AcceptsGoalUnderAMovableBodyButNotUnderAFixedOne) {
   const std::string moved = replace(kGood, "pose: [0, 50, 0]", "pose: [50, 0, 0]");
   EXPECT_NO_THROW(pp::parse_scene(moved, "t.yaml"));  // scene (c): push it off the goal
-  const std::string fixed = replace(replace(moved, "    mass: 0.5\n", ""), "category: free",
-                                    "category: fixed");
+  const std::string fixed =
+      replace(replace(moved, "    mass: 0.5\n", ""), "category: free", "category: fixed");
   EXPECT_EQ(error_of(fixed).rfind("t.yaml:7: goal.position: the goal point lies inside fixed "
-                                  "body 'box1'", 0), 0u) << error_of(fixed);
+                                  "body 'box1'",
+                                  0),
+            0u)
+      << error_of(fixed);
 }
 
 TEST(SceneLoader, ConvexPolygonIsCentredOnItsCentroid) {

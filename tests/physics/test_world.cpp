@@ -68,8 +68,8 @@ TEST(Contacts, CubeRestsFlatOnTheFloor) {
   }
   std::vector<Real> x(static_cast<std::size_t>(w.state_dimension()));
   w.read_state(x);
-  EXPECT_NEAR(x[kCube + 2], 10.0, 1e-3);                          // z: resting on its face
-  EXPECT_NEAR(std::fabs(x[kCube + pp::kQuat]), 1.0, 1e-12);       // not turned
+  EXPECT_NEAR(x[kCube + 2], 10.0, 1e-3);                     // z: resting on its face
+  EXPECT_NEAR(std::fabs(x[kCube + pp::kQuat]), 1.0, 1e-12);  // not turned
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(x[kCube + pp::kLinVel + k], 0.0, 1e-6);
     EXPECT_NEAR(x[kCube + pp::kAngVel + k], 0.0, 1e-6);
@@ -86,8 +86,8 @@ TEST(Contacts, CubeSlidesWithoutTippingAndFrictionStopsIt) {
   for (int i = 0; i < 200; ++i) {
     w.step(0.0, 0.0);
     w.read_state(x);
-    max_tilt = std::max({max_tilt, std::fabs(x[kCube + pp::kQuat + 1]),
-                         std::fabs(x[kCube + pp::kQuat + 2])});
+    max_tilt = std::max(
+        {max_tilt, std::fabs(x[kCube + pp::kQuat + 1]), std::fabs(x[kCube + pp::kQuat + 2])});
     ASSERT_EQ(floor_contacts(w, 4), 4) << "step " << i;
   }
   EXPECT_LT(max_tilt, 1e-6);
@@ -112,8 +112,8 @@ TEST(Contacts, RobotPushingWithFullForceDoesNotSinkIntoABox) {
       if (c.a == pp::kRobotId && c.b == 4) deepest = std::max(deepest, c.depth);
   }
   w.read_state(x);
-  EXPECT_GT(deepest, 0.0);  // it did push
-  EXPECT_LT(deepest, 0.05);  // "well under one unit"
+  EXPECT_GT(deepest, 0.0);             // it did push
+  EXPECT_LT(deepest, 0.05);            // "well under one unit"
   EXPECT_NEAR(x[kCube], 139.0, 0.05);  // the cube is held by the wall
   EXPECT_EQ(w.solver_failures(), 0);
 }

@@ -161,8 +161,10 @@ TEST(Registry, UnknownNamesAndSettingsAreErrorsThatListTheKnownOnes) {
     EXPECT_NE(std::string(e.what()).find("goal_bais"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("goal_bias"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(make_planner("rrt", system.problem(), {{"goal_bias", "abc"}}), std::invalid_argument);
-  EXPECT_THROW(make_planner("rrt", system.problem(), {{"nearest", "octree"}}), std::invalid_argument);
+  EXPECT_THROW(make_planner("rrt", system.problem(), {{"goal_bias", "abc"}}),
+               std::invalid_argument);
+  EXPECT_THROW(make_planner("rrt", system.problem(), {{"nearest", "octree"}}),
+               std::invalid_argument);
 }
 
 TEST(Registry, AcceptsAUserPlannerOnceOnly) {

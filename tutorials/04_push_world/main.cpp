@@ -88,7 +88,7 @@ state_bounds: {x: [-100, 100], y: [-100, 100]}
                  nullptr);  // the floor is static: no body
   }
   dBodyAddForce(robot, 10.0, 0.0, 0.0);  // push east with 10 N for one 0.07 s step
-  dWorldStep(world, 0.07);                // the exact solver: deterministic
+  dWorldStep(world, 0.07);               // the exact solver: deterministic
   dJointGroupEmpty(joints);
   std::printf("after one step by hand: robot x = %.4f, vx = %.4f (10 N / 1 kg * 0.07 s)\n",
               dBodyGetPosition(robot)[0], dBodyGetLinearVel(robot)[0]);
@@ -109,10 +109,10 @@ state_bounds: {x: [-100, 100], y: [-100, 100]}
   const Real kStill = 1e-3;  // units/s: slower than this counts as stopped
   std::vector<Real> pushing(push_steps * dim), coasting(coast_steps * dim);
   std::vector<Real> after_push(dim), end(dim);
-  const int pushed = propagator.propagate_while_valid(system.start(), push, push_steps,
-                                                      after_push, pushing);
-  const int coasted = propagator.propagate_while_valid(after_push, coast, coast_steps, end,
-                                                       coasting);
+  const int pushed =
+      propagator.propagate_while_valid(system.start(), push, push_steps, after_push, pushing);
+  const int coasted =
+      propagator.propagate_while_valid(after_push, coast, coast_steps, end, coasting);
   const Real moved = end[c] - system.start()[c];
   const Real tilt = std::max(std::fabs(end[c + pp::kQuat + 1]), std::fabs(end[c + pp::kQuat + 2]));
   std::printf("pushed %d steps, coasted %d steps\n", pushed, coasted);

@@ -98,8 +98,10 @@ class Planner {
   int propagate(StateView from, ControlView u, int steps, MutableStateView to,
                 MutableStateView trajectory = {});
   // A random number of propagation steps in [min_control_steps, max_control_steps].
-  int sample_steps() { return static_cast<int>(rng_.uniform_int(problem_.min_control_steps,
-                                                                 problem_.max_control_steps)); }
+  int sample_steps() {
+    return static_cast<int>(
+        rng_.uniform_int(problem_.min_control_steps, problem_.max_control_steps));
+  }
   void mark_solved() { solved_ = true; }
 
   Problem problem_;

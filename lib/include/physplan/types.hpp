@@ -10,8 +10,8 @@
 
 namespace physplan {
 
-using Real = double;          // every state, control and time is a double
-using Index = std::int32_t;   // index of a node in a tree, a cell in a grid, ...
+using Real = double;         // every state, control and time is a double
+using Index = std::int32_t;  // index of a node in a tree, a cell in a grid, ...
 inline constexpr Index kNoIndex = -1;
 
 // States and controls are stored contiguously by whoever holds many of them (a tree of 100k

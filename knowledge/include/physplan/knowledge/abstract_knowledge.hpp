@@ -21,8 +21,8 @@ namespace physplan::knowledge {
 
 // A face of a constrained body from which the robot may push it.
 struct ManipulationRegion {
-  Eigen::Vector2d a_body, b_body;    // the face's end points, body frame
-  Eigen::Vector2d outward_body;      // the face's outward unit normal, body frame
+  Eigen::Vector2d a_body, b_body;  // the face's end points, body frame
+  Eigen::Vector2d outward_body;    // the face's outward unit normal, body frame
 };
 
 struct BodyKnowledge {

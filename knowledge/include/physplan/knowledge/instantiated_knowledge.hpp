@@ -15,8 +15,8 @@
 namespace physplan::knowledge {
 
 struct Touch {
-  int a = physics::kRobotId;  // the robot, or a body index
-  int b = physics::kFloorId;  // a body index, or the floor
+  int a = physics::kRobotId;                        // the robot, or a body index
+  int b = physics::kFloorId;                        // a body index, or the floor
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world frame
   // The horizontal part of the unit contact normal (pointing from a into b) in b's body frame
   // (world frame for the floor and for fixed bodies, which never turn).

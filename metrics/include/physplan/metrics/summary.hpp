@@ -35,7 +35,7 @@ Rate success_rate(int successes, int trials);
 // both samples have at most 20 values and there are no ties; the normal approximation with tie
 // and continuity corrections otherwise. p = 1 when either sample is empty.
 struct UTest {
-  Real u = 0.0;        // U of sample a
+  Real u = 0.0;  // U of sample a
   Real p_value = 1.0;
   bool exact = false;
 };

@@ -12,12 +12,12 @@
 namespace physplan::metrics {
 
 struct Trajectory {
-  Real dt = 0.0;                // one propagation step [s]
-  std::vector<Real> x, y;       // robot position at t = k dt, k = 0..steps (start included)
-  std::vector<Real> fx, fy;     // force applied during step k (k = 0..steps-1) [N]
-  std::vector<int> segment;     // which path segment step k belongs to
+  Real dt = 0.0;                   // one propagation step [s]
+  std::vector<Real> x, y;          // robot position at t = k dt, k = 0..steps (start included)
+  std::vector<Real> fx, fy;        // force applied during step k (k = 0..steps-1) [N]
+  std::vector<int> segment;        // which path segment step k belongs to
   std::vector<int> segment_begin;  // first step of each segment; segment_begin.back() = steps
-  bool all_steps_valid = true;  // the propagator accepted every step of the replay
+  bool all_steps_valid = true;     // the propagator accepted every step of the replay
 
   int steps() const { return static_cast<int>(fx.size()); }
   int segments() const { return static_cast<int>(segment_begin.size()) - 1; }

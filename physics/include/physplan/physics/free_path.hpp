@@ -16,12 +16,12 @@
 namespace physplan::physics {
 
 struct FreePathResult {
-  bool exists = false;       // a free path reaches a point within the goal radius
-  bool start_free = false;   // the start itself is collision-free
-  int columns = 0, rows = 0; // grid size; cell (i, j) is centred at (x0 + i h, y0 + j h)
+  bool exists = false;        // a free path reaches a point within the goal radius
+  bool start_free = false;    // the start itself is collision-free
+  int columns = 0, rows = 0;  // grid size; cell (i, j) is centred at (x0 + i h, y0 + j h)
   double x0 = 0.0, y0 = 0.0, cell = 1.0;
-  std::vector<char> free;    // rows * columns: the robot's centre may be there
-  std::vector<char> reached; // rows * columns: reachable from the start
+  std::vector<char> free;     // rows * columns: the robot's centre may be there
+  std::vector<char> reached;  // rows * columns: reachable from the start
   int reached_count = 0;
 };
 

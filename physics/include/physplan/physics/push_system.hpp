@@ -74,6 +74,7 @@ class PushPropagator final : public Propagator {
 
   // Not owned; null removes it.
   void set_validator(StepValidator* validator) { validator_ = validator; }
+  StepValidator* validator() const { return validator_; }
   StopReason last_stop_reason() const { return last_stop_; }
   // Steps refused, per reason (index: StopReason), since construction.
   const std::array<std::int64_t, 5>& stops() const { return stops_; }
@@ -109,7 +110,10 @@ class PushSystem {
   // The scene's initial state (everything at rest at its pose), canonical.
   const std::vector<Real>& start() const { return start_; }
 
-  // Start, goal, spaces, propagator; control durations from the scene's planning defaults.
+  // Start, goal, spaces, propagator; control durations from the scene's planning defaults. Its
+  // environment_key is a hash of the scene (every number, shape, category and name in it), or 0
+  // while a step validator is plugged in: the validator's rules are part of validity, and the
+  // system cannot tell two validators apart.
   Problem problem();
 
   // Where a body's 13 numbers start in a state, or -1 for a fixed body. The robot is at 0.
@@ -123,6 +127,7 @@ class PushSystem {
   BallGoal goal_;
   std::unique_ptr<PushPropagator> propagator_;
   std::vector<Real> start_;
+  std::uint64_t environment_key_ = 0;  // the scene's hash, computed once
 };
 
 }  // namespace physplan::physics

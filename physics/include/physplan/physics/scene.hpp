@@ -29,7 +29,7 @@ class SceneError : public std::invalid_argument {
 enum class Shape { kBox, kTriangularPrism, kConvexPolygon, kSphere };
 enum class Category { kFixed, kFree, kConstrained };
 enum class Axis { kX, kY };
-enum class AxisFrame { kWorld, kBody };  // the frame the allowed axis of a constrained body is in
+enum class AxisFrame { kWorld, kBody };   // the frame the allowed axis of a constrained body is in
 enum class Solver { kStep, kQuickStep };  // dWorldStep (exact, deterministic) or dWorldQuickStep
 
 const char* to_string(Shape shape);
@@ -45,16 +45,16 @@ struct FrictionPair {
 
 struct WorldSpec {
   Eigen::Vector3d gravity{0.0, 0.0, -9.8};
-  double ode_step = 0.07;        // s, the ODE integration step
+  double ode_step = 0.07;  // s, the ODE integration step
   Solver solver = Solver::kStep;
-  int solver_iterations = 20;    // used by dWorldQuickStep only
-  double erp = 0.8;              // world error reduction parameter (joints)
-  double cfm = 1e-5;             // world constraint force mixing
-  double contact_erp = 0.8;      // soft ERP of contact joints
-  double contact_cfm = 1e-6;     // soft CFM of contact joints (small = stiff)
+  int solver_iterations = 20;  // used by dWorldQuickStep only
+  double erp = 0.8;            // world error reduction parameter (joints)
+  double cfm = 1e-5;           // world constraint force mixing
+  double contact_erp = 0.8;    // soft ERP of contact joints
+  double contact_cfm = 1e-6;   // soft CFM of contact joints (small = stiff)
   int max_contacts_per_pair = 4;
   bool sleep_resting_bodies = true;  // bodies at rest sit a step out (see World::step)
-  double default_mu = 0.15;      // Coulomb mu for pairs the table does not name
+  double default_mu = 0.15;          // Coulomb mu for pairs the table does not name
   std::vector<FrictionPair> friction;
 };
 
@@ -84,10 +84,10 @@ struct BodySpec {
   double x = 0.0, y = 0.0, yaw_deg = 0.0;  // pose of the centre (the centre of mass)
   double mass = 0.0;                       // kg, movable bodies only (0 for fixed)
   Category category = Category::kFixed;
-  Axis axis = Axis::kX;                    // constrained bodies only
+  Axis axis = Axis::kX;  // constrained bodies only
   AxisFrame axis_frame = AxisFrame::kWorld;
-  std::string material;                    // defaults to the category's name
-  int line = 0;                            // where the body starts in its file (1-based)
+  std::string material;  // defaults to the category's name
+  int line = 0;          // where the body starts in its file (1-based)
 
   bool movable() const { return category != Category::kFixed; }
   // The centre's height when resting on the floor (z = 0).

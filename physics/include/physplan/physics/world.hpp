@@ -108,14 +108,14 @@ class World {
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;  // this world's own (see the constructor)
   dJointGroupID contact_group_ = nullptr;
-  std::vector<dBodyID> bodies_;  // per slot
+  std::vector<dBodyID> bodies_;              // per slot
   std::vector<dBodyID> body_of_scene_body_;  // per scene body; null for fixed ones
   std::vector<int> slot_of_scene_body_;      // per scene body; -1 for fixed ones
   std::vector<char> resting_;                // per slot, during step()
   long steps_ = 0;
   long solver_failures_ = 0;
   int substeps_ = 1;
-  std::vector<Real> mu_;         // Coulomb mu per pair of participants (see friction())
+  std::vector<Real> mu_;  // Coulomb mu per pair of participants (see friction())
   std::vector<Contact> contacts_;
   std::vector<BodyPose> poses_;  // scratch of collide()
 };

@@ -32,10 +32,10 @@
 namespace physplan {
 
 struct RrtSettings {
-  Real goal_bias = 0.05;                     // probability of sampling the goal, in [0, 1]
-  int control_samples = 1;                   // k controls tried per iteration, >= 1
+  Real goal_bias = 0.05;                       // probability of sampling the goal, in [0, 1]
+  int control_samples = 1;                     // k controls tried per iteration, >= 1
   NearestKind nearest = NearestKind::kKdTree;  // kd-tree or linear scan (same answers)
-  std::uint64_t seed = 1;                    // the planner's random generator
+  std::uint64_t seed = 1;                      // the planner's random generator
 
   // Throws std::invalid_argument naming the field.
   void validate() const;
