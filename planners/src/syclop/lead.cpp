@@ -2,7 +2,6 @@
 #include "physplan/planners/syclop/lead.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 
@@ -66,7 +65,7 @@ bool LeadGraph::add_crossing(Index edge, int cell) {
 void LeadGraph::add_lead(std::span<const Index> lead) {
   for (std::size_t i = 0; i + 1 < lead.size(); ++i) {
     const Index edge = decomposition_.find_edge(lead[i], lead[i + 1]);
-    if (edge_crossings_[edge] > 0 && !std::getenv("SY_PAPER_SEL")) continue;
+    if (edge_crossings_[edge] > 0) continue;
     ++edge_inclusions_[edge];
     update_edge_factor(edge);
   }
@@ -89,8 +88,7 @@ Real LeadGraph::edge_cost(Index edge) const {
 // The edge's own part of its cost, (1 + sel^2) / (1 + conn^2), kept up to date as its estimates
 // change (the regions' alphas change far more often, and are computed afresh for each lead).
 void LeadGraph::update_edge_factor(Index edge) {
-  static const bool paper = std::getenv("SY_PAPER_SEL") != nullptr;
-  const Real sel = edge_crossings_[edge] > 0 && !paper ? edge_crossings_[edge] : edge_inclusions_[edge];
+  const Real sel = edge_crossings_[edge] > 0 ? edge_crossings_[edge] : edge_inclusions_[edge];
   const Real conn = edge_coverage_[edge];
   edge_factor_[edge] = (1.0 + sel * sel) / (1.0 + conn * conn);
 }
