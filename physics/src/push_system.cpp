@@ -13,8 +13,8 @@ namespace {
 // Quaternion components of a unit quaternion lie in [-1, 1]; normalisation in floating point may
 // overshoot by an ulp or so, which must not make a state "out of bounds".
 constexpr Real kQuaternionBound = 1.0 + 1e-9;
-constexpr const char* kCoordinateNames[kBodyStateSize] = {
-    "x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"};
+constexpr const char* kCoordinateNames[kBodyStateSize] = {"x",  "y",  "z",  "qw", "qx", "qy", "qz",
+                                                          "vx", "vy", "vz", "wx", "wy", "wz"};
 
 std::unique_ptr<StateSpace> make_state_space(const Scene& scene) {
   const StateBounds& b = scene.bounds;
@@ -24,12 +24,19 @@ std::unique_ptr<StateSpace> make_state_space(const Scene& scene) {
   for (const BodySpec& body : scene.bodies)
     if (body.movable()) bodies.push_back(body.name);
   for (const std::string& body : bodies) {
-    const std::array<double, 2> ranges[kBodyStateSize] = {
-        b.x, b.y, b.z,
-        {-kQuaternionBound, kQuaternionBound}, {-kQuaternionBound, kQuaternionBound},
-        {-kQuaternionBound, kQuaternionBound}, {-kQuaternionBound, kQuaternionBound},
-        b.linear_velocity, b.linear_velocity, b.linear_velocity,
-        b.angular_velocity, b.angular_velocity, b.angular_velocity};
+    const std::array<double, 2> ranges[kBodyStateSize] = {b.x,
+                                                          b.y,
+                                                          b.z,
+                                                          {-kQuaternionBound, kQuaternionBound},
+                                                          {-kQuaternionBound, kQuaternionBound},
+                                                          {-kQuaternionBound, kQuaternionBound},
+                                                          {-kQuaternionBound, kQuaternionBound},
+                                                          b.linear_velocity,
+                                                          b.linear_velocity,
+                                                          b.linear_velocity,
+                                                          b.angular_velocity,
+                                                          b.angular_velocity,
+                                                          b.angular_velocity};
     for (int i = 0; i < kBodyStateSize; ++i) {
       low.push_back(ranges[i][0]);
       high.push_back(ranges[i][1]);
@@ -147,8 +154,7 @@ const char* to_string(StopReason reason) {
 // --- PushPropagator ---------------------------------------------------------------------------
 
 PushPropagator::PushPropagator(const Scene& scene, const StateSpace& space)
-    : world_(scene), space_(space),
-      step_size_(scene.world.ode_step * world_.substeps()) {
+    : world_(scene), space_(space), step_size_(scene.world.ode_step * world_.substeps()) {
   check(space_.dimension() == world_.state_dimension(),
         "PushPropagator: the state space does not match the scene's movable bodies");
   for (const BodySpec& body : scene.bodies) is_fixed_.push_back(body.movable() ? 0 : 1);
@@ -184,13 +190,16 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
     for (int s = 0; s < substeps && last_stop_ == StopReason::kNone; ++s) {
       const long failures = world_.solver_failures();
       world_.step(u[0], u[1]);
-      if (world_.solver_failures() != failures) last_stop_ = StopReason::kSolverFailed;
-      else if (robot_touches_fixed()) last_stop_ = StopReason::kRobotTouchesFixed;
+      if (world_.solver_failures() != failures)
+        last_stop_ = StopReason::kSolverFailed;
+      else if (robot_touches_fixed())
+        last_stop_ = StopReason::kRobotTouchesFixed;
     }
     // Step 2: the state must be finite and in bounds; Step 3: the validator must accept it.
     if (last_stop_ == StopReason::kNone) {
       world_.read_state(after_);
-      if (!space_.within_bounds(after_)) last_stop_ = StopReason::kOutOfBounds;
+      if (!space_.within_bounds(after_))
+        last_stop_ = StopReason::kOutOfBounds;
       else if (validator_ != nullptr &&
                !validator_->is_step_valid(before_, after_, world_.contacts()))
         last_stop_ = StopReason::kRejectedByValidator;

@@ -190,8 +190,8 @@ TEST(PushSystem, FreeCubePushedByTheRobotMovesAndStops) {
     ASSERT_EQ(prop.propagate_while_valid(x, none, 50, y), 50);
     x = y;
   }
-  EXPECT_GT(y[cube] - 20.0, 5.0);                      // it moved
-  EXPECT_NEAR(y[cube + pp::kLinVel], 0.0, 1e-6);      // and stopped
-  EXPECT_NEAR(y[cube + 1], 100.0, 1e-3);              // straight, flat
+  EXPECT_GT(y[cube] - 20.0, 5.0);                 // it moved
+  EXPECT_NEAR(y[cube + pp::kLinVel], 0.0, 1e-6);  // and stopped
+  EXPECT_NEAR(y[cube + 1], 100.0, 1e-3);          // straight, flat
   EXPECT_NEAR(y[cube + 2], 10.0, 1e-3);
 }

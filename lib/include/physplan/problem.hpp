@@ -26,7 +26,7 @@ struct Problem {
   // SyCLoP's workspace decomposition (the robot's x, y). Null: the state space's metric.
   const Projection* projection = nullptr;
   std::vector<Real> start;
-  int min_control_steps = 1;   // a control lasts min..max propagation steps
+  int min_control_steps = 1;  // a control lasts min..max propagation steps
   int max_control_steps = 10;
   // A fingerprint of the environment: of everything propagator->is_valid(x) depends on besides
   // x itself (obstacles, bounds, a plugged-in validator). Two problems with the same non-zero key

@@ -29,7 +29,8 @@ void Scene::validate() const {
           where + "obstacles[" + std::to_string(i) + "]: expected x_max > x_min and y_max > y_min");
     check(!b.contains(start[0], start[1]),
           where + "start lies inside obstacles[" + std::to_string(i) + "]");
-    check(!b.contains(goal[0], goal[1]), where + "goal lies inside obstacles[" + std::to_string(i) + "]");
+    check(!b.contains(goal[0], goal[1]),
+          where + "goal lies inside obstacles[" + std::to_string(i) + "]");
   }
 }
 
@@ -71,8 +72,10 @@ bool segment_hits_box(Real x0, Real y0, Real x1, Real y1, const Box& b) {
       continue;
     }
     const Real t = q[i] / p[i];
-    if (p[i] < 0.0) t_enter = std::max(t_enter, t);
-    else t_exit = std::min(t_exit, t);
+    if (p[i] < 0.0)
+      t_enter = std::max(t_enter, t);
+    else
+      t_exit = std::min(t_exit, t);
     if (t_enter > t_exit) return false;
   }
   return true;
@@ -108,7 +111,8 @@ int PointMassPropagator::propagate_while_valid(StateView from, ControlView u, in
     const Real nvy = vy + ay * dt;
     const bool in_room =
         nx >= scene_.x_min && nx <= scene_.x_max && ny >= scene_.y_min && ny <= scene_.y_max;
-    const bool slow_enough = std::fabs(nvx) <= scene_.max_speed && std::fabs(nvy) <= scene_.max_speed;
+    const bool slow_enough =
+        std::fabs(nvx) <= scene_.max_speed && std::fabs(nvy) <= scene_.max_speed;
     if (!in_room || !slow_enough || !segment_is_free(x, y, nx, ny)) break;
     x = nx, y = ny, vx = nvx, vy = nvy;
     if (!trajectory.empty()) {
@@ -144,12 +148,13 @@ Scene validated(Scene s) {
 std::uint64_t scene_key(const Scene& s) {
   std::uint64_t h = 1469598103934665603ULL;
   const auto add = [&](auto value) {
-    const auto bits = static_cast<std::uint64_t>(std::bit_cast<std::int64_t>(static_cast<double>(value)));
+    const auto bits =
+        static_cast<std::uint64_t>(std::bit_cast<std::int64_t>(static_cast<double>(value)));
     for (int byte = 0; byte < 8; ++byte) h = (h ^ ((bits >> (8 * byte)) & 0xFF)) * 1099511628211ULL;
   };
-  for (const Real v : {s.x_min, s.x_max, s.y_min, s.y_max, s.max_speed, s.max_force, s.mass,
-                       s.step_size, s.velocity_weight, s.start[0], s.start[1], s.goal[0],
-                       s.goal[1], s.goal_radius})
+  for (const Real v :
+       {s.x_min, s.x_max, s.y_min, s.y_max, s.max_speed, s.max_force, s.mass, s.step_size,
+        s.velocity_weight, s.start[0], s.start[1], s.goal[0], s.goal[1], s.goal_radius})
     add(v);
   add(s.min_control_steps);
   add(s.max_control_steps);
@@ -190,7 +195,8 @@ Svg draw_scene(const Scene& s, int width_px) {
   svg.rect(s.x_min, s.y_min, s.x_max, s.y_max, R"(fill="none" stroke="#333" stroke-width="2")");
   for (const Box& b : s.obstacles)
     svg.rect(b.x_min, b.y_min, b.x_max, b.y_max, R"(fill="#777" stroke="none")");
-  svg.circle(s.goal[0], s.goal[1], s.goal_radius, R"(fill="#f5d442" fill-opacity="0.6" stroke="#b59a00")");
+  svg.circle(s.goal[0], s.goal[1], s.goal_radius,
+             R"(fill="#f5d442" fill-opacity="0.6" stroke="#b59a00")");
   svg.circle(s.start[0], s.start[1], 0.12, R"(fill="#2a9d3a")");
   return svg;
 }

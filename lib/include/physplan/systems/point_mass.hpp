@@ -24,22 +24,24 @@ namespace physplan::point_mass {
 
 struct Box {
   Real x_min, y_min, x_max, y_max;
-  bool contains(Real x, Real y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+  bool contains(Real x, Real y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
 };
 
 struct Scene {
   std::string name = "custom";
   Real x_min = 0.0, x_max = 10.0, y_min = 0.0, y_max = 10.0;  // the room [m]
-  Real max_speed = 2.0;        // |vx|, |vy| <= max_speed [m/s]
-  Real max_force = 1.0;        // |fx|, |fy| <= max_force [N]
-  Real mass = 1.0;             // [kg]
-  Real step_size = 0.1;        // dt of one propagation step [s]
-  int min_control_steps = 1;   // a control lasts min..max steps
+  Real max_speed = 2.0;                                       // |vx|, |vy| <= max_speed [m/s]
+  Real max_force = 1.0;                                       // |fx|, |fy| <= max_force [N]
+  Real mass = 1.0;                                            // [kg]
+  Real step_size = 0.1;                                       // dt of one propagation step [s]
+  int min_control_steps = 1;                                  // a control lasts min..max steps
   int max_control_steps = 10;
-  Real velocity_weight = 0.5;  // weight of velocities in the distance (positions weigh 1)
+  Real velocity_weight = 0.5;           // weight of velocities in the distance (positions weigh 1)
   std::array<Real, 2> start{1.0, 1.0};  // at rest
   std::array<Real, 2> goal{9.0, 9.0};
-  Real goal_radius = 0.5;      // the goal: position within this radius of `goal`, any velocity
+  Real goal_radius = 0.5;  // the goal: position within this radius of `goal`, any velocity
   std::vector<Box> obstacles;
 
   // Throws std::invalid_argument naming the field (non-positive mass, start inside a box, ...).

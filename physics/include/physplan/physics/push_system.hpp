@@ -89,7 +89,7 @@ class PushPropagator final : public Propagator {
   const StateSpace& space_;
   StepValidator* validator_ = nullptr;
   Real step_size_;
-  std::vector<char> is_fixed_;     // per scene body
+  std::vector<char> is_fixed_;  // per scene body
   std::vector<Real> before_, after_;
   StopReason last_stop_ = StopReason::kNone;
   std::array<std::int64_t, 5> stops_{};
