@@ -13,36 +13,15 @@
 #include "physplan/planners/est.hpp"
 #include "physplan/replay.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "planner_test_support.hpp"
 
 namespace physplan {
 namespace {
 
 using point_mass::PointMassSystem;
 
-// Forwards to a real propagator until frozen; frozen, every propagation fails at once, so the
-// tree stops growing and each iteration is one more draw from a fixed selection distribution.
-class FreezablePropagator final : public Propagator {
- public:
-  explicit FreezablePropagator(Propagator& inner) : inner_(inner) {}
-  int propagate_while_valid(StateView from, ControlView u, int steps, MutableStateView to,
-                            MutableStateView trajectory) override {
-    if (!frozen) return inner_.propagate_while_valid(from, u, steps, to, trajectory);
-    std::copy(from.begin(), from.end(), to.begin());
-    return 0;
-  }
-  bool is_valid(StateView x) override { return inner_.is_valid(x); }
-  Real step_size() const override { return inner_.step_size(); }
-  bool frozen = false;
-
- private:
-  Propagator& inner_;
-};
-
-// A scene whose goal cannot be reached, so that the tree grows for the whole budget.
-point_mass::Scene unreachable_goal(point_mass::Scene scene) {
-  scene.goal_radius = 1e-9;
-  return scene;
-}
+using testing_support::FreezablePropagator;
+using testing_support::unreachable_goal;
 
 TEST(Est, SelectsMilestonesInSparseCellsMoreOften) {
   PointMassSystem system(unreachable_goal(point_mass::open_field()));
