@@ -40,6 +40,12 @@ endif()
 #   lib  <-  physics (physplan::physics: ODE, FCL, yaml-cpp)  <-  knowledge (physplan::knowledge)
 #   lib  <-  metrics (physplan::metrics)
 #   all of the above  <-  bench, tutorials, tests
+# ctest must be on before the first add_subdirectory that registers tests (bench/tools does):
+# a directory added before enable_testing() gets no CTestTestfile, and its tests silently vanish.
+if(PHYSPLAN_BUILD_TESTS OR PHYSPLAN_BUILD_TUTORIALS)
+  enable_testing()
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(planners)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
@@ -71,13 +77,9 @@ endforeach()
 add_subdirectory(bench)
 
 if(PHYSPLAN_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(PHYSPLAN_BUILD_TUTORIALS)
-  if(NOT PHYSPLAN_BUILD_TESTS)
-    enable_testing()
-  endif()
   add_subdirectory(tutorials)
 endif()
 include(cmake/PhysplanInstall.cmake)

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 namespace physplan::physics {
@@ -222,6 +223,7 @@ void parse_world(const Reader& r, const YAML::Node& node, WorldSpec& world) {
         pair.a = r.text(between[0], fp + ".between[0]");
         pair.b = r.text(between[1], fp + ".between[1]");
         pair.mu = r.non_negative(r.required(p, "mu", fp), fp + ".mu");
+        pair.line = r.line(p);
         world.friction.push_back(pair);
       }
     }
@@ -467,18 +469,27 @@ void parse_planning(const Reader& r, const YAML::Node& node, PlanningDefaults& p
 
 bool inside(const std::array<double, 2>& range, double v) { return v >= range[0] && v <= range[1]; }
 
-// The checks that need more than one field. `r` reports lines through body.line.
-void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_line) {
+// Where the fields that check_scene reports sit in the file (1 for a scene built in code).
+struct CheckLines {
+  int start = 1;  // robot.start
+  int goal = 1;   // goal.position
+  int step = 1;   // planning.propagation_step, or world.ode_step when only that one is given
+};
+
+// The checks that need more than one field. `r` reports body and friction-pair lines through
+// their `line` fields, the rest through `at`.
+void check_scene(const Reader& r, const Scene& scene, const CheckLines& at) {
+  const int start_line = at.start, goal_line = at.goal;
   const WorldSpec& w = scene.world;
   // The propagation step is a whole number of ODE steps.
   const double ratio = scene.planning.propagation_step / w.ode_step;
   if (!(ratio <= std::numeric_limits<int>::max()))  // also infinity (1e300 / 1e-300)
-    r.fail(1, "planning.propagation_step",
+    r.fail(at.step, "planning.propagation_step",
            "expected at most " + std::to_string(std::numeric_limits<int>::max()) +
                " steps of world.ode_step (" + format_number(w.ode_step) + ")");
   if (ratio < 1.0 - kStepRatioTolerance ||
       std::fabs(ratio - std::round(ratio)) > kStepRatioTolerance * ratio)
-    r.fail(1, "planning.propagation_step",
+    r.fail(at.step, "planning.propagation_step",
            "expected a whole multiple of world.ode_step (" + format_number(w.ode_step) + ")");
 
   std::set<std::string> names;
@@ -504,7 +515,7 @@ void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_l
   for (std::size_t i = 0; i < w.friction.size(); ++i)
     for (const std::string* m : {&w.friction[i].a, &w.friction[i].b})
       if (materials.count(*m) == 0)
-        r.fail(1, "world.friction.pairs[" + std::to_string(i) + "]",
+        r.fail(std::max(1, w.friction[i].line), "world.friction.pairs[" + std::to_string(i) + "]",
                "unknown material '" + *m +
                    "' (materials: robot, floor, the categories, and "
                    "every body's material)");
@@ -534,6 +545,46 @@ void check_scene(const Reader& r, const Scene& scene, int start_line, int goal_l
                  std::to_string(body.line) + ")");
 }
 
+// The line where the text's second YAML document has its first node, or 0 when there is none
+// (a trailing `---` alone is harmless). yaml-cpp 0.7's YAML::LoadAll can loop forever on a stray
+// top-level ',' (physics/fuzz/README.md), so this walks the event parser one document at a time.
+class FirstNodeLine : public YAML::EventHandler {
+ public:
+  int line = 0;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { see(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    see(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    see(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    see(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void see(const YAML::Mark& m) {
+    if (line == 0) line = m.line + 1;
+  }
+};
+
+int second_document_line(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  FirstNodeLine first, second;
+  if (!parser.HandleNextDocument(first)) return 0;
+  parser.HandleNextDocument(second);
+  return second.line;
+}
+
 Scene parse_document(const Reader& r, const YAML::Node& root) {
   Scene scene;
   scene.source = r.source();
@@ -554,7 +605,14 @@ Scene parse_document(const Reader& r, const YAML::Node& root) {
     scene.bodies.push_back(parse_body(r, bodies[i], i));
   if (root["state_bounds"]) parse_bounds(r, root["state_bounds"], scene.bounds);
   if (root["planning"]) parse_planning(r, root["planning"], scene.planning);
-  check_scene(r, scene, r.line(robot["start"]), r.line(goal["position"]));
+  CheckLines at;
+  at.start = r.line(robot["start"]);
+  at.goal = r.line(goal["position"]);
+  if (root["planning"] && root["planning"]["propagation_step"])
+    at.step = r.line(root["planning"]["propagation_step"]);
+  else if (root["world"] && root["world"]["ode_step"])
+    at.step = r.line(root["world"]["ode_step"]);
+  check_scene(r, scene, at);
   return scene;
 }
 
@@ -618,6 +676,12 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
+    // One scene per file: a second document after `---` is an error, not silently ignored.
+    if (root.IsMap())
+      if (const int line = second_document_line(text); line > 0)
+        r.fail(line, "(document)",
+               "expected one scene per file, but a second YAML document starts here (after "
+               "'---')");
   } catch (const YAML::ParserException& e) {
     r.fail(e.mark.line + 1, "(syntax)", e.msg);
   }
@@ -638,7 +702,7 @@ Scene load_scene(const std::string& path) {
 
 void validate_scene(const Scene& scene) {
   const Reader r(scene.source);
-  check_scene(r, scene, 1, 1);
+  check_scene(r, scene, CheckLines{});
 }
 
 // --- Geometry seen from above -----------------------------------------------------------------

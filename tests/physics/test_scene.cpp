@@ -90,6 +90,26 @@ TEST(SceneLoader, RejectsStartInsideABody) {
       << e;
 }
 
+TEST(SceneLoader, CrossFieldErrorsNameTheLineOfTheFieldTheyBlame) {
+  EXPECT_EQ(error_of(kGood + "planning:\n  propagation_step: 0.1\n"),  // lines 16-17
+            "t.yaml:17: planning.propagation_step: expected a whole multiple of world.ode_step "
+            "(0.07)");
+  EXPECT_EQ(error_of(kGood + "world:\n  ode_step: 0.03\n"),  // only ode_step given: blame it
+            "t.yaml:17: planning.propagation_step: expected a whole multiple of world.ode_step "
+            "(0.03)");
+  const std::string e = error_of(kGood +
+                                 "world:\n  friction:\n    pairs:\n"  // lines 16-18
+                                 "      - between: [robot, rubber]\n        mu: 0.5\n");
+  EXPECT_EQ(e.rfind("t.yaml:19: world.friction.pairs[0]: unknown material 'rubber'", 0), 0u) << e;
+}
+
+TEST(SceneLoader, RejectsASecondDocumentButAllowsATrailingSeparator) {
+  EXPECT_EQ(error_of(kGood + "---\nlength_unit: cm\n"),
+            "t.yaml:17: (document): expected one scene per file, but a second YAML document "
+            "starts here (after '---')");
+  EXPECT_NO_THROW(pp::parse_scene(kGood + "---\n", "t.yaml"));
+}
+
 TEST(SceneLoader, AcceptsGoalUnderAMovableBodyButNotUnderAFixedOne) {
   const std::string moved = replace(kGood, "pose: [0, 50, 0]", "pose: [50, 0, 0]");
   EXPECT_NO_THROW(pp::parse_scene(moved, "t.yaml"));  // scene (c): push it off the goal

@@ -41,6 +41,7 @@ const char* to_string(AxisFrame frame);
 struct FrictionPair {
   std::string a, b;
   double mu = 0.0;
+  int line = 0;  // where the pair starts in its file (1-based; 0 when built in code)
 };
 
 struct WorldSpec {

@@ -1,5 +1,5 @@
-# A valid scene, then a second YAML document. YAML::Load reads the first document only, so this
-# loads today and the second one is ignored (see physics/fuzz/README.md, "Known gaps").
+# A valid scene, then a second YAML document: refused at the line where the second one starts
+# (it used to be ignored silently; see physics/fuzz/README.md, "Known gaps").
 length_unit: mm
 robot: {radius: 10, mass: 1, start: [-50, 0]}
 goal: {position: [50, 0], radius: 10}
