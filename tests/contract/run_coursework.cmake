@@ -3,62 +3,27 @@
 #       [-DGENERATOR=Ninja] [-DCXX_COMPILER=g++] [-DCXX_FLAGS=...] -P run_coursework.cmake
 #
 # The coursework skeletons as a student gets them, against an installed physplan:
-# 1. install the physplan build tree into WORK_DIR/prefix (as tests/install/run_consumer.cmake)
+# 1. install the physplan build tree into WORK_DIR/prefix (tests/install/out_of_tree.cmake)
 # 2. for each skeleton: configure it against that prefix only, build it (warnings are errors),
 # 3. run its grader, which must say the work is not yet done: a non-zero exit, a FAIL line,
 #    "NOT YET DONE", and a grade.json with "passed": false.
 # Each step that fails stops the script with FATAL_ERROR, its command and its output.
 cmake_minimum_required(VERSION 3.25)
 
-foreach(required PHYSPLAN_BINARY_DIR SKELETONS WORK_DIR)
-  if(NOT DEFINED ${required} OR "${${required}}" STREQUAL "")
-    message(FATAL_ERROR "run_coursework.cmake: pass -D${required}=... before -P")
-  endif()
-endforeach()
-if(NOT CONFIG)
-  set(CONFIG Release)
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../install/out_of_tree.cmake)
 
-set(prefix "${WORK_DIR}/prefix")
-file(REMOVE_RECURSE "${WORK_DIR}")  # start clean: nothing left over from an earlier run may help
-file(MAKE_DIRECTORY "${WORK_DIR}")
-unset(ENV{DESTDIR})                 # a DESTDIR from the caller would move the prefix
-
-# run_step(<name> <command>...): runs the command; on failure stops with everything it printed.
-function(run_step name)
-  message(STATUS "[coursework test] ${name}")
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output
-                  ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    list(JOIN ARGN " " command)
-    message(FATAL_ERROR "coursework test: step '${name}' failed (exit ${result}).\n"
-                        "command: ${command}\n--- output ---\n${output}--- end of output ---")
-  endif()
-endfunction()
-
-# Step 1: install the build tree.
-run_step("install ${PHYSPLAN_BINARY_DIR} into ${prefix}"
-         ${CMAKE_COMMAND} --install "${PHYSPLAN_BINARY_DIR}" --prefix "${prefix}" --config ${CONFIG})
+# Step 1: install the build tree (into WORK_DIR/prefix, after cleaning WORK_DIR).
+out_of_tree_start("coursework test" SKELETONS)
 
 foreach(skeleton IN LISTS SKELETONS)
   get_filename_component(name "${skeleton}" NAME)
   set(build "${WORK_DIR}/${name}")
 
   # Step 2: configure and build the skeleton, seeing only the fresh prefix.
-  set(configure_args -S "${skeleton}" -B "${build}" "-DCMAKE_PREFIX_PATH=${prefix}"
-                     "-DCMAKE_BUILD_TYPE=${CONFIG}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
-                     -DCMAKE_COMPILE_WARNING_AS_ERROR=ON)
-  if(GENERATOR)
-    list(APPEND configure_args -G "${GENERATOR}")
-  endif()
-  if(CXX_COMPILER)
-    list(APPEND configure_args "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
-  endif()
-  if(CXX_FLAGS)
-    list(APPEND configure_args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
-  endif()
-  run_step("configure ${name}" ${CMAKE_COMMAND} ${configure_args})
-  run_step("build ${name}" ${CMAKE_COMMAND} --build "${build}" --config ${CONFIG} --parallel 2)
+  out_of_tree_configure_args(configure_args "${skeleton}" "${build}"
+                             -DCMAKE_COMPILE_WARNING_AS_ERROR=ON)
+  out_of_tree_step("configure ${name}" ${CMAKE_COMMAND} ${configure_args})
+  out_of_tree_step("build ${name}" ${CMAKE_COMMAND} --build "${build}" --config ${CONFIG} --parallel 2)
 
   # Step 3: the grader must report the skeleton as not yet done.
   unset(grader)  # find_program skips the search while the variable holds an earlier result
