@@ -12,6 +12,19 @@ namespace physplan::physics {
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+// FCL's normals are unit vectors to rounding; a contact whose normal's squared length is further
+// than this from 1 has no direction at all (libccd's EPA returns a zero normal when two shapes
+// touch exactly, at depth 0).
+constexpr double kUnitNormalTolerance = 1e-3;
+
+// Whether ODE can use an FCL contact: a finite point, a finite depth, a unit normal. ODE builds
+// the friction directions from the normal (dPlaneSpace); a zero normal makes them NaN, the NaN
+// reaches the body's angular velocity, and ODE aborts the process when it normalises the
+// quaternion ("!bSafeNormalize4Fault" in dxNormalize4).
+bool is_sound(const fcl::Contactd& c) {
+  return std::isfinite(c.pos.x() + c.pos.y() + c.pos.z()) && std::isfinite(c.penetration_depth) &&
+         std::fabs(c.normal.squaredNorm() - 1.0) <= kUnitNormalTolerance;  // false for NaN
+}
 
 // An axis-aligned box, for the cheap test before FCL.
 struct Aabb {
@@ -84,17 +97,24 @@ struct ContactGenerator::Impl {
   mutable std::vector<Aabb> boxes;  // per slot, scratch of collide()
   mutable std::vector<fcl::Transform3d> transforms;
 
-  // FCL narrow phase for one pair; appends contacts with the normal from a to b.
-  void narrow(int a, const fcl::CollisionGeometryd& ga, const fcl::Transform3d& ta, int b,
-              const fcl::CollisionGeometryd& gb, const fcl::Transform3d& tb,
-              std::vector<Contact>& out) const {
+  // FCL narrow phase for one pair; appends contacts with the normal from a to b. Returns the
+  // number of unsound contacts left out (see is_sound()).
+  int narrow(int a, const fcl::CollisionGeometryd& ga, const fcl::Transform3d& ta, int b,
+             const fcl::CollisionGeometryd& gb, const fcl::Transform3d& tb,
+             std::vector<Contact>& out) const {
     fcl::CollisionResultd result;
     fcl::collide(&ga, ta, &gb, tb, request, result);
+    int unsound = 0;
     for (std::size_t k = 0; k < result.numContacts(); ++k) {
       const fcl::Contactd& c = result.getContact(k);
       if (!(c.penetration_depth >= 0.0)) continue;  // EPA's occasional garbage: not a contact
+      if (!is_sound(c)) {
+        ++unsound;
+        continue;
+      }
       out.push_back(Contact{a, b, c.pos, c.normal, c.penetration_depth});
     }
+    return unsound;
   }
 };
 
@@ -136,8 +156,9 @@ ContactGenerator::ContactGenerator(const Scene& scene) : impl_(std::make_unique<
 
 ContactGenerator::~ContactGenerator() = default;
 
-void ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const {
+int ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const {
   out.clear();
+  int unsound = 0;
   const Impl& m = *impl_;
   const std::size_t slots = m.movable.size();
   // Bounding boxes of the movable bodies (a cube around the bounding sphere: cheap, and tight
@@ -155,10 +176,12 @@ void ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Cont
   for (std::size_t s = 0; s < slots; ++s) {
     for (const Impl::Fixed& f : m.fixed)
       if (box[s].overlaps(f.box))
-        m.narrow(id(s), *m.movable[s].geometry, tf[s], f.id, *f.shape.geometry, f.transform, out);
+        unsound += m.narrow(id(s), *m.movable[s].geometry, tf[s], f.id, *f.shape.geometry,
+                            f.transform, out);
     for (std::size_t t = s + 1; t < slots; ++t)
       if (box[s].overlaps(box[t]))
-        m.narrow(id(s), *m.movable[s].geometry, tf[s], id(t), *m.movable[t].geometry, tf[t], out);
+        unsound += m.narrow(id(s), *m.movable[s].geometry, tf[s], id(t), *m.movable[t].geometry,
+                            tf[t], out);
   }
 
   // The floor: the lowest point of a sphere, every corner of a box or prism near the floor.
@@ -180,6 +203,7 @@ void ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Cont
         out.push_back(Contact{id(s), kFloorId, w, down, std::max(0.0, -w.z())});
     }
   }
+  return unsound;
 }
 
 }  // namespace physplan::physics

@@ -147,6 +147,7 @@ const char* to_string(StopReason reason) {
     case StopReason::kSolverFailed: return "ODE's LCP solver failed";
     case StopReason::kOutOfBounds: return "out of the state bounds";
     case StopReason::kRejectedByValidator: return "rejected by the step validator";
+    case StopReason::kDegenerate: return "degenerate contact or state";
   }
   return "?";
 }
@@ -172,7 +173,7 @@ bool PushPropagator::robot_touches_fixed() const {
 bool PushPropagator::is_valid(StateView x) {
   if (!space_.within_bounds(x)) return false;
   world_.write_state(x);
-  if (robot_touches_fixed()) return false;
+  if (world_.degenerate() || robot_touches_fixed()) return false;
   return validator_ == nullptr || validator_->is_state_valid(x, world_.contacts());
 }
 
@@ -185,13 +186,16 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
   last_stop_ = StopReason::kNone;
   int valid = 0;
   for (int j = 1; j <= steps; ++j) {
-    // Step 1: integrate one propagation step; the robot must not touch fixed geometry, and the
-    // solver must have succeeded.
+    // Step 1: integrate one propagation step; the robot must not touch fixed geometry, the
+    // solver must have succeeded, and the step must not be degenerate.
     for (int s = 0; s < substeps && last_stop_ == StopReason::kNone; ++s) {
       const long failures = world_.solver_failures();
+      const long degenerate = world_.degenerate_steps();
       world_.step(u[0], u[1]);
       if (world_.solver_failures() != failures)
         last_stop_ = StopReason::kSolverFailed;
+      else if (world_.degenerate_steps() != degenerate)
+        last_stop_ = StopReason::kDegenerate;
       else if (robot_touches_fixed())
         last_stop_ = StopReason::kRobotTouchesFixed;
     }

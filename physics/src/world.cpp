@@ -26,6 +26,20 @@ constexpr double kRestLinearSpeed = 1e-3;   // length units / s
 constexpr double kRestAngularSpeed = 1e-3;  // rad / s
 constexpr double kRestTilt = 1e-6;          // |qx|, |qy| of an upright body
 
+// A written quaternion is normalised by ODE; outside these squared lengths (zero, denormal,
+// overflowing, NaN) ODE's normalisation fails and aborts the process.
+constexpr double kMinQuaternionNorm2 = 1e-12;
+constexpr double kMaxQuaternionNorm2 = 1e12;
+
+// Whether ODE can be given one body's 13 numbers: all finite, and a quaternion it can normalise.
+bool is_writable(const Real* s) {
+  Real sum = 0.0;  // finite if and only if every term is (or a term overflows: not writable either)
+  for (int k = 0; k < kBodyStateSize; ++k) sum += s[k];
+  const Real q2 = s[kQuat] * s[kQuat] + s[kQuat + 1] * s[kQuat + 1] + s[kQuat + 2] * s[kQuat + 2] +
+                  s[kQuat + 3] * s[kQuat + 3];
+  return std::isfinite(sum) && q2 > kMinQuaternionNorm2 && q2 < kMaxQuaternionNorm2;
+}
+
 // ODE reports a failed LCP solve ("LCP internal error, s <= 0") through its message handler and
 // carries on with some constraint forces zeroed. The handler below counts those failures per
 // thread, so that the world can say that a step went wrong; other messages are printed.
@@ -186,9 +200,15 @@ void World::set_canonical_quaternion(dBodyID body, const dReal* q) {
 }
 
 void World::write_state(StateView x) {
+  written_degenerate_ = false;
   for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
     const Real* s = x.data() + kBodyStateSize * slot;
     dBodyID b = bodies_[slot];
+    if (!is_writable(s)) {  // at rest at the origin: harmless to ODE and FCL, never stepped
+      static constexpr Real kAtRest[kBodyStateSize] = {0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+      s = kAtRest;
+      written_degenerate_ = true;
+    }
     dBodySetPosition(b, s[kPos], s[kPos + 1], s[kPos + 2]);
     set_canonical_quaternion(b, s + kQuat);
     dBodySetLinearVel(b, s[kLinVel], s[kLinVel + 1], s[kLinVel + 2]);
@@ -228,7 +248,8 @@ void World::collide() {
     poses_[slot].position = {p[0], p[1], p[2]};
     poses_[slot].rotation << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
   }
-  contacts_gen_.collide(poses_, contacts_);
+  const int unsound = contacts_gen_.collide(poses_, contacts_);
+  degenerate_ = written_degenerate_ || unsound > 0;
 }
 
 bool World::is_resting(int slot) const {
@@ -253,6 +274,11 @@ bool World::is_resting(int slot) const {
 void World::step(Real fx, Real fy) {
   const WorldSpec& w = scene_.world;
   ++steps_;
+  // Step 0: nothing ODE would abort on (see world.hpp, trap 3): the step is refused instead.
+  if (degenerate_ || !std::isfinite(fx + fy)) {
+    ++degenerate_steps_;
+    return;
+  }
   // Step 1: bodies at rest sit this step out (a deterministic rule on the state: see world.hpp).
   bool any_resting = false;
   for (int slot = 1; slot < slot_count(); ++slot) {
@@ -313,6 +339,7 @@ void World::step(Real fx, Real fy) {
       dBodyEnable(bodies_[static_cast<std::size_t>(slot)]);
   for (dBodyID b : bodies_) set_canonical_quaternion(b, dBodyGetQuaternion(b));
   collide();
+  if (degenerate_) ++degenerate_steps_;  // the next step would be refused
 }
 
 Real World::energy() const {

@@ -2,6 +2,7 @@
 # Tests of the physics module (owned by the physics engineer). Scenes are read from the source tree.
 physplan_add_test(test_physics
   SOURCES test_scene.cpp test_free_path.cpp test_world.cpp test_push_system.cpp
+          test_degenerate_step.cpp
   LIBS physplan::physics)
 target_compile_definitions(test_physics PRIVATE
   PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
@@ -20,3 +21,11 @@ endif()
 physplan_add_test(test_scene_corpus SOURCES test_scene_corpus.cpp LIBS physplan::physics)
 target_compile_definitions(test_scene_corpus PRIVATE
   PHYSPLAN_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../physics/fuzz/corpus")
+
+# The benchmark run that aborted in ODE (RRT, rules on, paper_c): planners and knowledge here only.
+if(TARGET physplan_planners AND TARGET physplan_knowledge)
+  physplan_add_test(test_physics_rrt_paper_c SOURCES test_rrt_paper_c.cpp
+                    LIBS physplan::physics physplan::planners physplan::knowledge)
+  target_compile_definitions(test_physics_rrt_paper_c PRIVATE
+    PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
+endif()

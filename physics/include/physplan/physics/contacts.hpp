@@ -69,7 +69,11 @@ class ContactGenerator {
   // each slot (the robot first) its contacts with the fixed bodies, then with the later slots;
   // then every slot's floor contacts. The order is part of the determinism: ODE's result depends
   // on the order of its contact joints.
-  void collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const;
+  //
+  // Returns how many contacts FCL reported without a finite point and depth and a unit normal
+  // (libccd gives a zero normal when two shapes touch exactly): they are left out of `out`, and
+  // the world refuses to step a configuration that has any (ODE would abort on them).
+  int collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const;
 
  private:
   struct Impl;  // the FCL objects, hidden so that FCL stays a private dependency

@@ -10,7 +10,8 @@
 // Propagation, one propagation step at a time: write the full state into ODE, then for each ODE
 // step apply the control force to the robot, step with the current contacts, read back; then
 // physics' own checks, in this order:
-//   1. the robot touches a fixed body, or ODE's LCP solver failed (checked at every ODE step),
+//   1. the robot touches a fixed body, ODE's LCP solver failed, or the step was degenerate
+//      (World::degenerate_steps(): input ODE would abort on; checked at every ODE step),
 //   2. a number is NaN or infinite, or any body is out of the state bounds,
 //   3. the StepValidator, if one is plugged in (the knowledge module's rules).
 // The first failing step is not taken, and propagation stops there.
@@ -59,6 +60,7 @@ enum class StopReason {
   kSolverFailed,  // ODE's LCP solver gave up on this step: its result is not physics
   kOutOfBounds,
   kRejectedByValidator,
+  kDegenerate,  // a contact without a unit normal, or a state ODE cannot integrate (world.hpp)
 };
 const char* to_string(StopReason reason);
 
@@ -77,7 +79,7 @@ class PushPropagator final : public Propagator {
   StepValidator* validator() const { return validator_; }
   StopReason last_stop_reason() const { return last_stop_; }
   // Steps refused, per reason (index: StopReason), since construction.
-  const std::array<std::int64_t, 5>& stops() const { return stops_; }
+  const std::array<std::int64_t, 6>& stops() const { return stops_; }
 
   World& world() { return world_; }
   const World& world() const { return world_; }
@@ -92,7 +94,7 @@ class PushPropagator final : public Propagator {
   std::vector<char> is_fixed_;  // per scene body
   std::vector<Real> before_, after_;
   StopReason last_stop_ = StopReason::kNone;
-  std::array<std::int64_t, 5> stops_{};
+  std::array<std::int64_t, 6> stops_{};
 };
 
 class PushSystem {

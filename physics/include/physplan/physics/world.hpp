@@ -26,6 +26,12 @@
 //      state the world produced then restores exactly the world that produced it (position,
 //      quaternion, and the rotation matrix ODE derives from it), so propagating 20 steps, or 10
 //      steps and then 10 more from the stored state, gives the same bits.
+//   3. ODE aborts the whole process (dDebug: "!bSafeNormalize4Fault" failed in dxNormalize4())
+//      when it is asked to normalise a zero or NaN quaternion, which happens whenever a NaN
+//      reaches a body: a contact joint without a unit normal (libccd reports a zero normal when
+//      two shapes touch exactly, and ODE then builds NaN friction directions), a non-finite force,
+//      or a degenerate state written in. The world never hands ODE such input: a configuration
+//      with any of them is *degenerate*, and step() refuses to integrate it (see degenerate()).
 #pragma once
 
 #include <span>
@@ -65,7 +71,9 @@ class World {
   // The state of the scene file: everything at rest on the floor at its pose, canonical.
   std::vector<Real> initial_state();
   // Sets every body's position, orientation, velocities (orientation made canonical; forces
-  // cleared), then finds the contacts at that configuration.
+  // cleared), then finds the contacts at that configuration. A body whose numbers are not all
+  // finite, or whose quaternion cannot be normalised, is put at rest at the origin instead (ODE
+  // would abort on it) and the world is degenerate until the next write_state.
   void write_state(StateView x);
   // Reads the full state back.
   void read_state(MutableStateView x) const;
@@ -80,6 +88,10 @@ class World {
   // springs); frozen, it costs nothing, so a step's price is that of the bodies in motion. The
   // rule reads only the state, so it keeps propagation deterministic and "write the state, step"
   // a function of the state.
+  //
+  // A degenerate world (see degenerate()), or a force that is not finite, is not given to ODE:
+  // the step is refused, the world stays as it is, and degenerate_steps() counts it. A step that
+  // ends in a degenerate configuration is counted there too.
   void step(Real fx, Real fy);
   // The contacts at the current configuration (they act during the next step).
   std::span<const Contact> contacts() const { return contacts_; }
@@ -91,6 +103,13 @@ class World {
   // zeroes some constraint forces, so the step's physics is wrong). Counted, never printed.
   long steps() const { return steps_; }
   long solver_failures() const { return solver_failures_; }
+  // Whether ODE must not step from the current configuration: FCL found a contact without a
+  // finite point and depth and a unit normal (it is left out of contacts()), or write_state was
+  // given a body it could not write. Such input would make ODE abort the process.
+  bool degenerate() const { return degenerate_; }
+  // Steps refused because the world was degenerate or the force not finite, plus steps that
+  // ended in a degenerate configuration. Counted, never printed.
+  long degenerate_steps() const { return degenerate_steps_; }
   // Whether slot's body sat out the last step, at rest (see step()).
   bool was_resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
 
@@ -114,6 +133,9 @@ class World {
   std::vector<char> resting_;                // per slot, during step()
   long steps_ = 0;
   long solver_failures_ = 0;
+  long degenerate_steps_ = 0;
+  bool degenerate_ = false;          // see degenerate()
+  bool written_degenerate_ = false;  // write_state could not write some body
   int substeps_ = 1;
   std::vector<Real> mu_;  // Coulomb mu per pair of participants (see friction())
   std::vector<Contact> contacts_;

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The run that aborted the benchmark: RRT from the registry on the paper's scene (c), seed 20070,
+// goal bias 0.05, the paper's rules as step validator, as physplan-bench runs it. Within this
+// budget its tree reaches the configuration where cube1 touches prism2 exactly and FCL reports a
+// contact without a normal (test_degenerate_step.cpp); ODE then aborted the process. Now the step
+// is refused and counted, and planning goes on.
+#include <cstdint>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "physplan/knowledge/abstract_knowledge.hpp"
+#include "physplan/knowledge/rule_set.hpp"
+#include "physplan/physics/push_system.hpp"
+#include "physplan/planners/registry.hpp"
+
+namespace pp = physplan::physics;
+
+namespace {
+const std::string kScenes = PHYSPLAN_SCENES_DIR;
+constexpr std::int64_t kIterationBudget = 5000;  // the abort came at iteration 3914
+}  // namespace
+
+TEST(RrtOnPaperC, Seed20070WithRulesRefusesTheDegenerateStepInsteadOfAborting) {
+  pp::PushSystem system(pp::load_scene(kScenes + "/paper_c.yaml"));
+  const auto knowledge = physplan::knowledge::derive_abstract_knowledge(system);
+  auto rules = physplan::knowledge::RuleSet::paper_rules(knowledge);
+  system.set_validator(&rules);
+  auto rrt =
+      physplan::make_planner("rrt", system.problem(), {{"seed", "20070"}, {"goal_bias", "0.05"}});
+  const physplan::PlannerResult result = rrt->solve({.max_iterations = kIterationBudget});
+  EXPECT_GT(result.counters.iterations, 3914);
+  const auto& stops = system.propagator().stops();
+  EXPECT_GE(stops[static_cast<std::size_t>(pp::StopReason::kDegenerate)], 1);
+  EXPECT_GE(system.world().degenerate_steps(), 1);
+}
