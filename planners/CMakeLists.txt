@@ -2,7 +2,9 @@
 # planners: the planning algorithms (physplan::planners). Depends on lib only.
 physplan_add_module(planners SOURCES
   src/est.cpp
+  src/est_density.cpp
   src/kpiece.cpp
+  src/kpiece_cells.cpp
   src/registry.cpp
   src/rrt.cpp
   src/syclop/decomposition.cpp

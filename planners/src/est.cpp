@@ -42,15 +42,14 @@ Est::Est(const Problem& problem, const EstSettings& settings)
     : Planner(problem, validated(settings).seed),
       settings_(settings),
       tree_(problem.state_space->dimension(), problem.control_space->dimension()),
-      grid_(density_cell_sizes(problem, settings.cells_per_axis)) {
+      density_(density_cell_sizes(problem, settings.cells_per_axis)) {
   const auto n = static_cast<std::size_t>(problem.state_space->dimension());
   const auto m = static_cast<std::size_t>(problem.control_space->dimension());
-  projected_.resize(static_cast<std::size_t>(grid_.dimension()));
+  projected_.resize(static_cast<std::size_t>(density_.grid().dimension()));
   x_new_.resize(n);
   x_try_.resize(n);
   u_.resize(m);
   u_try_.resize(m);
-  around_.reserve(2 * kMaxGridDimension);
   goal_candidates_.reserve(kGoalCandidates);
   goal_candidate_distances_.reserve(kGoalCandidates);
 }
@@ -68,7 +67,7 @@ StepOutcome Est::iterate() {
     tries = settings_.goal_control_samples;
     ++stats_.goal_selections;
   } else {
-    m = select_by_density();
+    m = density_.select(rng_);
     ++stats_.density_selections;
   }
 
@@ -87,16 +86,6 @@ StepOutcome Est::iterate() {
 
   // Step 4: endgame. Any milestone in the goal region ends the search.
   return problem_.goal->is_satisfied(x_new_) ? StepOutcome::kSolved : StepOutcome::kContinue;
-}
-
-// A cell drawn with weight W(c) = count(c) / neighbourhood(c), then a milestone uniformly in it:
-// milestone m is drawn with probability proportional to 1 / neighbourhood(cell of m).
-Index Est::select_by_density() {
-  const Index cell = weights_.find(rng_.uniform01() * weights_.total());
-  ++cell_selections_[cell];
-  const std::vector<Index>& in_cell = members_[cell];
-  const auto pick = rng_.uniform_int(0, static_cast<std::int64_t>(in_cell.size()) - 1);
-  return in_cell[static_cast<std::size_t>(pick)];
 }
 
 // Applies `tries` random controls from milestone m; the end nearest the goal (any, if tries is 1)
@@ -126,30 +115,7 @@ void Est::add_milestone(Index parent, StateView x, ControlView u, int steps) {
   counters_.tree_size = tree_.size();
 
   problem_.coverage_projection().project(x, projected_);
-  const CellCoord coord = grid_.locate(projected_);
-  Index cell = grid_.find(coord);
-  around_.clear();
-  if (cell == kNoIndex) {
-    cell = grid_.add(coord);
-    members_.emplace_back();
-    weight_.push_back(0.0);
-    cell_selections_.push_back(0);
-    weights_.append(0.0);
-    grid_.neighbours(cell, around_);
-    Index already_around = 0;  // milestones in the new cell's neighbours
-    for (Index n : around_) already_around += static_cast<Index>(members_[n].size());
-    neighbourhood_.push_back(already_around);
-  } else {
-    grid_.neighbours(cell, around_);
-  }
-  members_[cell].push_back(id);
-  cell_of_.push_back(cell);
-  ++neighbourhood_[cell];
-  reweigh(cell);
-  for (Index n : around_) {
-    ++neighbourhood_[n];
-    reweigh(n);
-  }
+  density_.add(id, projected_);
 
   const Real d = problem_.goal->distance(x);
   if (best_node_ == kNoIndex || d < best_distance_) {
@@ -185,21 +151,9 @@ void Est::requeue_goal_candidate(bool moved) {
     ++stats_.goal_dead_ends;
 }
 
-void Est::reweigh(Index cell) {
-  const Real w = static_cast<Real>(members_[cell].size()) / static_cast<Real>(neighbourhood_[cell]);
-  weights_.add(cell, w - weight_[cell]);
-  weight_[cell] = w;
-}
-
 void Est::reset() {
   tree_.clear();
-  grid_.clear();
-  cell_of_.clear();
-  members_.clear();
-  neighbourhood_.clear();
-  weight_.clear();
-  cell_selections_.clear();
-  weights_.clear();
+  density_.clear();
   stats_ = EstStats{};
   goal_candidates_.clear();
   goal_candidate_distances_.clear();
@@ -211,48 +165,6 @@ ControlPath Est::best_path(Real& goal_distance) const {
   goal_distance = best_distance_;
   if (best_node_ == kNoIndex) return {};
   return tree_.path_to(best_node_, problem_.step_size());
-}
-
-// ---------------------------------------------------------------------------------------------
-// The Fenwick (binary indexed) tree over cell weights. Positions are 1-based inside: position p
-// holds the sum of the values at positions (p - lowbit(p), p].
-
-namespace {
-constexpr std::size_t lowbit(std::size_t p) { return p & (~p + 1); }
-}  // namespace
-
-void Est::FenwickTree::append(Real value) {
-  values_.push_back(value);
-  const std::size_t p = values_.size();
-  // The new position covers (p - lowbit(p), p]: itself plus the earlier positions it spans,
-  // which are the disjoint ranges p - 1, p - 1 - lowbit(p - 1), ... down to p - lowbit(p).
-  Real sum = value;
-  for (std::size_t q = p - 1; q > p - lowbit(p); q -= lowbit(q)) sum += tree_[q - 1];
-  tree_.push_back(sum);
-  total_ += value;
-}
-
-void Est::FenwickTree::add(Index i, Real delta) {
-  values_[static_cast<std::size_t>(i)] += delta;
-  for (std::size_t p = static_cast<std::size_t>(i) + 1; p <= tree_.size(); p += lowbit(p))
-    tree_[p - 1] += delta;
-  total_ += delta;
-}
-
-Index Est::FenwickTree::find(Real target) const {
-  const std::size_t n = tree_.size();
-  std::size_t step = 1;
-  while (step * 2 <= n) step *= 2;
-  std::size_t p = 0;  // the largest position whose prefix sum is <= target
-  for (; step > 0; step /= 2) {
-    if (p + step <= n && tree_[p + step - 1] <= target) {
-      p += step;
-      target -= tree_[p - 1];
-    }
-  }
-  // p values lie wholly below target, so the answer is position p + 1 (0-based index p); rounding
-  // can push p to n when target is the total itself.
-  return static_cast<Index>(p < n ? p : n - 1);
 }
 
 }  // namespace physplan

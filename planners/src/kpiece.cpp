@@ -8,8 +8,6 @@
 namespace physplan {
 
 namespace {
-// Added to goal distances before dividing by them (OMPL's value): a cell in the goal stays finite.
-constexpr Real kGoalDistanceOffset = 1e-3;
 // A goal-biased motion goes back among the close samples this much farther than the average of
 // the nearest and the farthest, so that the others get their turn (OMPL's value).
 constexpr Real kCloseSampleInflation = 1.1;
@@ -64,18 +62,17 @@ Kpiece::Kpiece(const Problem& problem, const KpieceSettings& settings)
     : Planner(problem, validated(settings).seed),
       settings_(settings),
       tree_(problem.state_space->dimension(), problem.control_space->dimension()),
-      grid_(kpiece_cell_sizes(problem, settings.cells_per_axis)),
+      cells_(kpiece_cell_sizes(problem, settings.cells_per_axis)),
       log_good_factor_(std::log(settings.good_score_factor)),
       log_bad_factor_(std::log(settings.bad_score_factor)) {
   const auto n = static_cast<std::size_t>(problem.state_space->dimension());
   const auto m = static_cast<std::size_t>(problem.control_space->dimension());
   const auto max_steps = static_cast<std::size_t>(problem.max_control_steps);
-  projected_.resize(static_cast<std::size_t>(grid_.dimension()));
+  projected_.resize(static_cast<std::size_t>(cells_.grid().dimension()));
   x_end_.resize(n);
   u_.resize(m);
   trajectory_.resize(max_steps * n);
   coords_.resize(max_steps);
-  around_.reserve(2 * kMaxGridDimension);
   close_nodes_.reserve(static_cast<std::size_t>(settings.max_close_samples));
   close_distances_.reserve(static_cast<std::size_t>(settings.max_close_samples));
 }
@@ -96,7 +93,7 @@ StepOutcome Kpiece::iterate() {
     ++stats_.close_selections;
   } else {
     cell = select_cell();
-    motion = select_motion(cell);
+    motion = cells_.select_motion(cell, rng_);
   }
   last_cell_ = cell;
 
@@ -110,43 +107,25 @@ StepOutcome Kpiece::iterate() {
   bool solved = false;
   if (steps >= problem_.min_control_steps) {
     solved = add_motions(motion, steps);
-    log_score_[cell] += log_good_factor_;
+    cells_.rescore(cell, log_good_factor_);
   } else {
-    log_score_[cell] += log_bad_factor_;
+    cells_.rescore(cell, log_bad_factor_);
     ++stats_.failed_expansions;
   }
-  update_cell(cell);
   return solved ? StepOutcome::kSolved : StepOutcome::kContinue;
 }
 
-// The top of the exterior heap with probability max(border_fraction, share of exterior cells),
-// else the top of the interior heap (whichever is non-empty if one is empty).
+// Step 1 (KpieceCells::select_cell): the top of the exterior heap with probability
+// max(border_fraction, share of exterior cells), else the top of the interior heap.
 Index Kpiece::select_cell() {
-  const std::size_t n_interior = heaps_[kInterior].size(), n_exterior = heaps_[kExterior].size();
-  const Real exterior_share =
-      static_cast<Real>(n_exterior) / static_cast<Real>(n_interior + n_exterior);
-  const bool want_exterior = rng_.uniform01() < std::max(settings_.border_fraction, exterior_share);
-  const bool both = n_interior > 0 && n_exterior > 0;
-  const Side side =
-      both ? (want_exterior ? kExterior : kInterior) : (n_exterior > 0 ? kExterior : kInterior);
-  if (both) {
+  const KpieceCells::Choice choice = cells_.select_cell(rng_, settings_.border_fraction);
+  if (choice.both_heaps) {
     ++stats_.border_choices;
-    if (side == kExterior) ++stats_.exterior_choices;
+    if (choice.side == KpieceCells::kExterior) ++stats_.exterior_choices;
   }
-  ++(side == kExterior ? stats_.exterior_selections : stats_.interior_selections);
-
-  const Index cell = heaps_[side].front();
-  ++selections_[cell];
-  return cell;
-}
-
-// Half-normal over the cell's motions, peaked at the most recently added one.
-Index Kpiece::select_motion(Index cell) {
-  const std::vector<Index>& in_cell = motions_[cell];
-  const auto n = static_cast<std::int64_t>(in_cell.size());
-  const auto back =
-      std::min(n - 1, static_cast<std::int64_t>(rng_.half_normal(static_cast<Real>(n))));
-  return in_cell[static_cast<std::size_t>(n - 1 - back)];
+  ++(choice.side == KpieceCells::kExterior ? stats_.exterior_selections
+                                           : stats_.interior_selections);
+  return choice.cell;
 }
 
 // The close sample nearest the goal; it goes back in a little farther away.
@@ -170,7 +149,7 @@ bool Kpiece::add_motions(Index from, int steps) {
   };
   for (int i = 0; i < steps; ++i) {
     projection.project(state(i), projected_);
-    coords_[static_cast<std::size_t>(i)] = grid_.locate(projected_);
+    coords_[static_cast<std::size_t>(i)] = cells_.grid().locate(projected_);
   }
   // OMPL's filter (off by default): a motion that enters no new cell and no cell with at most two
   // thirds of the average number of motions is kept only with probability covered_keep_probability.
@@ -197,10 +176,10 @@ bool Kpiece::add_motions(Index from, int steps) {
 }
 
 bool Kpiece::only_enters_covered_cells(int steps) const {
-  const Index well_covered = (2 * tree_.size()) / (3 * grid_.size());
+  const Index well_covered = (2 * tree_.size()) / (3 * cells_.size());
   for (int i = 0; i < steps; ++i) {
-    const Index c = grid_.find(coords_[static_cast<std::size_t>(i)]);
-    if (c == kNoIndex || motion_count_[c] <= well_covered) return false;
+    const Index c = cells_.grid().find(coords_[static_cast<std::size_t>(i)]);
+    if (c == kNoIndex || cells_.motion_count(c) <= well_covered) return false;
   }
   return true;
 }
@@ -215,42 +194,19 @@ Index Kpiece::add_motion(Index parent, StateView x, int steps, int control_steps
 
   const Real d = problem_.goal->distance(x);
   problem_.coverage_projection().project(x, projected_);
-  const CellCoord coord = grid_.locate(projected_);
-  Index cell = grid_.find(coord);
-  if (cell == kNoIndex) cell = new_cell(coord, d);
+  const Index cell = cells_.find_or_add(cells_.grid().locate(projected_), iteration_, d);
   cell_of_.push_back(cell);
-  coverage_[cell] += std::max(steps, 1);  // the root covers one step, so that C > 0
-  ++motion_count_[cell];
-
   const bool expandable = parent == kNoIndex || control_steps >= problem_.min_control_steps;
+  cells_.add_motion(cell, id, steps, expandable);  // the root covers one step, so that C > 0
+
   if (expandable) {
-    motions_[cell].push_back(id);
     consider_close_sample(id, d);
     if (best_node_ == kNoIndex || d < best_distance_) {
       best_node_ = id;
       best_distance_ = d;
     }
   }
-  update_cell(cell);
   return id;
-}
-
-// A cell enters the grid: its neighbours gain a neighbour (and may become interior).
-Index Kpiece::new_cell(const CellCoord& coord, Real goal_distance) {
-  const Index cell = grid_.add(coord);
-  motions_.emplace_back();
-  motion_count_.push_back(0);
-  coverage_.push_back(0.0);
-  log_score_.push_back(-std::log(kGoalDistanceOffset + goal_distance));
-  log_importance_.push_back(0.0);
-  selections_.push_back(1);
-  created_.push_back(iteration_);
-  heap_side_.push_back(kNoHeap);
-  heap_pos_.push_back(0);
-  around_.clear();
-  grid_.neighbours(cell, around_);
-  for (Index n : around_) update_cell(n);
-  return cell;
 }
 
 // Keeps the max_close_samples motions nearest the goal, sorted nearest first.
@@ -267,103 +223,14 @@ void Kpiece::consider_close_sample(Index node, Real distance) {
   close_nodes_.insert(close_nodes_.begin() + offset, node);
 }
 
-// Recomputes the importance of a cell and puts it in the heap it belongs to: none while it has no
-// expandable motion, else interior or exterior by its neighbours. The importance is kept as its
-// logarithm: (1 + log I) * score / (C * S * (N + 1)) becomes a sum that never underflows.
-void Kpiece::update_cell(Index cell) {
-  const Real recency = 1.0 + std::log(static_cast<Real>(created_[cell]));
-  log_importance_[cell] = std::log(recency) + log_score_[cell] -
-                          std::log(coverage_[cell] * static_cast<Real>(selections_[cell]) *
-                                   static_cast<Real>(grid_.neighbour_count(cell) + 1));
-  const Side side = motions_[cell].empty()    ? kNoHeap
-                    : grid_.is_interior(cell) ? kInterior
-                                              : kExterior;
-  if (side != heap_side_[cell]) {
-    if (heap_side_[cell] != kNoHeap) heap_remove(cell);
-    if (side != kNoHeap) heap_push(side, cell);
-  } else if (side != kNoHeap) {
-    heap_sift_up(side, heap_pos_[cell]);
-    heap_sift_down(side, heap_pos_[cell]);
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
-// The two binary max-heaps of cells, keyed on log_importance_. heap_pos_[c] is c's place in its
-// heap.
-
-void Kpiece::heap_push(Side side, Index cell) {
-  std::vector<Index>& heap = heaps_[side];
-  heap_side_[cell] = side;
-  heap.push_back(cell);
-  heap_pos_[cell] = heap.size() - 1;
-  heap_sift_up(side, heap.size() - 1);
-}
-
-void Kpiece::heap_remove(Index cell) {
-  const Side side = heap_side_[cell];
-  std::vector<Index>& heap = heaps_[side];
-  const std::size_t pos = heap_pos_[cell];
-  const Index last = heap.back();
-  heap.pop_back();
-  heap_side_[cell] = kNoHeap;
-  if (last == cell) return;
-  heap_place(side, pos, last);
-  heap_sift_up(side, pos);
-  heap_sift_down(side, heap_pos_[last]);
-}
-
-void Kpiece::heap_sift_up(Side side, std::size_t pos) {
-  std::vector<Index>& heap = heaps_[side];
-  const Index cell = heap[pos];
-  while (pos > 0) {
-    const std::size_t parent = (pos - 1) / 2;
-    if (log_importance_[heap[parent]] >= log_importance_[cell]) break;
-    heap_place(side, pos, heap[parent]);
-    pos = parent;
-  }
-  heap_place(side, pos, cell);
-}
-
-void Kpiece::heap_sift_down(Side side, std::size_t pos) {
-  std::vector<Index>& heap = heaps_[side];
-  const Index cell = heap[pos];
-  for (;;) {
-    std::size_t child = 2 * pos + 1;
-    if (child >= heap.size()) break;
-    if (child + 1 < heap.size() && log_importance_[heap[child + 1]] > log_importance_[heap[child]])
-      ++child;
-    if (log_importance_[heap[child]] <= log_importance_[cell]) break;
-    heap_place(side, pos, heap[child]);
-    pos = child;
-  }
-  heap_place(side, pos, cell);
-}
-
-void Kpiece::heap_place(Side side, std::size_t pos, Index cell) {
-  heaps_[side][pos] = cell;
-  heap_pos_[cell] = pos;
-}
-
-// ---------------------------------------------------------------------------------------------
-
 void Kpiece::reset() {
   tree_.clear();
-  grid_.clear();
+  cells_.clear();
   stats_ = KpieceStats{};
   iteration_ = 0;
   last_cell_ = kNoIndex;
   cell_of_.clear();
   control_steps_.clear();
-  motions_.clear();
-  motion_count_.clear();
-  coverage_.clear();
-  log_score_.clear();
-  log_importance_.clear();
-  selections_.clear();
-  created_.clear();
-  heap_side_.clear();
-  heap_pos_.clear();
-  for (std::vector<Index>& heap : heaps_) heap.clear();
   close_nodes_.clear();
   close_distances_.clear();
   best_node_ = kNoIndex;

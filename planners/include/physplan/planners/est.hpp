@@ -14,6 +14,7 @@
 // All milestones of a cell c share that weight, so c is drawn with weight W(c) = count(c) /
 // neighbours(c) (a Fenwick tree over cells: O(log cells) per draw and per update), and then a
 // milestone uniformly inside c. Adding a milestone changes W for its cell and the 2k around it.
+// The estimate and the draw are EstDensity (est_density.hpp).
 //
 // One iteration (step()):
 //   1. Select a milestone m: with probability goal_bias one of the few nearest the goal, else by
@@ -41,6 +42,7 @@
 
 #include "physplan/grid.hpp"
 #include "physplan/planner.hpp"
+#include "physplan/planners/est_density.hpp"
 #include "physplan/tree.hpp"
 
 namespace physplan {
@@ -72,15 +74,16 @@ class Est final : public Planner {
   const EstStats& stats() const { return stats_; }
   const Tree& tree() const { return tree_; }
   const Tree* exploration_tree() const override { return &tree_; }
-  const Grid& grid() const { return grid_; }
+  const EstDensity& density() const { return density_; }
+  const Grid& grid() const { return density_.grid(); }
   // The density cell of milestone `node`, and what the density estimate holds for a cell.
-  Index cell_of(Index node) const { return cell_of_[node]; }
-  Index milestones_in(Index cell) const { return static_cast<Index>(members_[cell].size()); }
-  Index neighbourhood_count(Index cell) const { return neighbourhood_[cell]; }
+  Index cell_of(Index node) const { return density_.cell_of(node); }
+  Index milestones_in(Index cell) const { return density_.milestones_in(cell); }
+  Index neighbourhood_count(Index cell) const { return density_.neighbourhood_count(cell); }
   // The probability that one density selection draws `cell` (the sum over its milestones).
-  Real cell_probability(Index cell) const { return weight_[cell] / weights_.total(); }
+  Real cell_probability(Index cell) const { return density_.cell_probability(cell); }
   // How many density selections drew `cell` so far.
-  std::int64_t cell_selections(Index cell) const { return cell_selections_[cell]; }
+  std::int64_t cell_selections(Index cell) const { return density_.cell_selections(cell); }
 
  protected:
   void setup() override;
@@ -89,39 +92,15 @@ class Est final : public Planner {
   ControlPath best_path(Real& goal_distance) const override;
 
  private:
-  // Cell weights W(c) with O(log n) update, prefix sum and weighted draw; cells are appended.
-  class FenwickTree {
-   public:
-    void clear() { tree_.clear(), values_.clear(), total_ = 0.0; }
-    void append(Real value);
-    void add(Index i, Real delta);
-    // The index i whose cumulative range [prefix(i), prefix(i) + value(i)) holds `target`.
-    Index find(Real target) const;
-    Real total() const { return total_; }
-
-   private:
-    std::vector<Real> tree_;  // tree_[i - 1] holds the sum of values (i - lowbit(i), i]
-    std::vector<Real> values_;
-    Real total_ = 0.0;
-  };
-
-  Index select_by_density();
   int expand(Index m, int tries);
   void add_milestone(Index parent, StateView x, ControlView u, int steps);
-  void reweigh(Index cell);
   void consider_goal_candidate(Index node, Real distance);
   void requeue_goal_candidate(bool moved);
 
   EstSettings settings_;
   EstStats stats_;
   Tree tree_;
-  Grid grid_;
-  std::vector<Index> cell_of_;               // per milestone
-  std::vector<std::vector<Index>> members_;  // per cell: its milestones
-  std::vector<Index> neighbourhood_;         // per cell: milestones in it and its axis-neighbours
-  std::vector<Real> weight_;                 // per cell: W(c) = members / neighbourhood
-  std::vector<std::int64_t> cell_selections_;
-  FenwickTree weights_;
+  EstDensity density_;  // the milestones' cells and the weights of step 1
   // The goal bias expands the nearest of the few milestones nearest the goal, nearest first.
   static constexpr std::size_t kGoalCandidates = 8;  // enough to back out of a dead end or two
   // An expanded candidate goes back this much farther than the mean of the nearest and farthest
@@ -133,7 +112,6 @@ class Est final : public Planner {
   Real best_distance_ = 0.0;
   // Scratch space, sized once: no allocation inside step() (except when the tree grows).
   std::vector<Real> projected_, x_new_, x_try_, u_, u_try_;
-  std::vector<Index> around_;
 };
 
 }  // namespace physplan

@@ -21,6 +21,8 @@
 //      the pieces; stop if a piece ends in the goal.
 //   5. Score the cell: times good_score_factor if step 3 lasted min_control_steps, else times
 //      bad_score_factor.
+// The cells, their importance and the two heaps of steps 1, 2 and 5 are KpieceCells
+// (kpiece_cells.hpp).
 //
 // Deviations from the paper, most of them OMPL KPIECE1's simplifications:
 //   - OMPL: one level of discretization (the paper keeps several); the interior and exterior cells
@@ -35,13 +37,12 @@
 //     95 % of the motions entering only well-covered cells is off (covered_keep_probability).
 #pragma once
 
-#include <array>
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "physplan/grid.hpp"
 #include "physplan/planner.hpp"
+#include "physplan/planners/kpiece_cells.hpp"
 #include "physplan/tree.hpp"
 
 namespace physplan {
@@ -82,16 +83,17 @@ class Kpiece final : public Planner {
   const KpieceStats& stats() const { return stats_; }
   const Tree& tree() const { return tree_; }
   const Tree* exploration_tree() const override { return &tree_; }
-  const Grid& grid() const { return grid_; }
+  const KpieceCells& cells() const { return cells_; }
+  const Grid& grid() const { return cells_.grid(); }
   // The cell of motion (tree node) `node`, and the terms of a cell's importance.
   Index cell_of(Index node) const { return cell_of_[node]; }
-  Real cell_importance(Index cell) const { return std::exp(log_importance_[cell]); }
-  Real cell_score(Index cell) const { return std::exp(log_score_[cell]); }
-  Real cell_coverage(Index cell) const { return coverage_[cell]; }
-  std::int64_t cell_selections(Index cell) const { return selections_[cell]; }
-  std::int64_t cell_created(Index cell) const { return created_[cell]; }
+  Real cell_importance(Index cell) const { return cells_.importance(cell); }
+  Real cell_score(Index cell) const { return cells_.score(cell); }
+  Real cell_coverage(Index cell) const { return cells_.coverage(cell); }
+  std::int64_t cell_selections(Index cell) const { return cells_.selections(cell); }
+  std::int64_t cell_created(Index cell) const { return cells_.created(cell); }
   // Motions of the cell that can be expanded (their control has lasted min_control_steps).
-  Index expandable_motions(Index cell) const { return static_cast<Index>(motions_[cell].size()); }
+  Index expandable_motions(Index cell) const { return cells_.expandable_motions(cell); }
   // The cell expanded by the last iteration (kNoIndex before the first).
   Index last_expanded_cell() const { return last_cell_; }
 
@@ -102,44 +104,24 @@ class Kpiece final : public Planner {
   ControlPath best_path(Real& goal_distance) const override;
 
  private:
-  enum Side : int { kInterior = 0, kExterior = 1, kNoHeap = 2 };
-
   Index select_cell();
-  Index select_motion(Index cell);
   Index take_close_sample();
   bool add_motions(Index from, int steps);
   bool only_enters_covered_cells(int steps) const;
   Index add_motion(Index parent, StateView x, int steps, int control_steps);
-  Index new_cell(const CellCoord& coord, Real goal_distance);
   void consider_close_sample(Index node, Real distance);
-  void update_cell(Index cell);
-  // The binary max-heaps of cells, keyed on importance.
-  void heap_push(Side side, Index cell);
-  void heap_remove(Index cell);
-  void heap_sift_up(Side side, std::size_t pos);
-  void heap_sift_down(Side side, std::size_t pos);
-  void heap_place(Side side, std::size_t pos, Index cell);
   ControlPath path_to(Index node) const;
 
   KpieceSettings settings_;
   KpieceStats stats_;
   Tree tree_;
-  Grid grid_;
+  KpieceCells cells_;  // the grid, the cells' importance and the heaps of steps 1, 2 and 5
   Real log_good_factor_, log_bad_factor_;
   std::int64_t iteration_ = 0;  // I: 1 when the root is added, then one more per iteration
   Index last_cell_ = kNoIndex;
   // Per motion (tree node).
   std::vector<Index> cell_of_;
   std::vector<int> control_steps_;  // steps of its control up to this motion's end
-  // Per cell.
-  std::vector<std::vector<Index>> motions_;  // expandable motions, oldest first
-  std::vector<Index> motion_count_;          // all motions, expandable or not
-  std::vector<Real> coverage_;
-  std::vector<Real> log_score_, log_importance_;  // logarithms: penalties never underflow
-  std::vector<std::int64_t> selections_, created_;
-  std::vector<Side> heap_side_;
-  std::vector<std::size_t> heap_pos_;
-  std::array<std::vector<Index>, 2> heaps_;  // interior, exterior
   // The motions nearest the goal, nearest first (at most max_close_samples).
   std::vector<Index> close_nodes_;
   std::vector<Real> close_distances_;
@@ -148,7 +130,6 @@ class Kpiece final : public Planner {
   // Scratch space, sized once: no allocation inside step() (except when the tree grows).
   std::vector<Real> projected_, x_end_, u_, trajectory_;
   std::vector<CellCoord> coords_;
-  std::vector<Index> around_;
 };
 
 }  // namespace physplan
