@@ -8,6 +8,8 @@ add_executable(physplan-micro
   bm_tree.cpp
   bm_grid.cpp
   bm_point_mass.cpp
+  bm_est.cpp
+  bm_kpiece.cpp
   heap_counter.cpp      # counting operator new/delete: allocations per step, bytes per node
 )
 target_link_libraries(physplan-micro PRIVATE physplan::planners benchmark::benchmark_main)
@@ -19,13 +21,26 @@ physplan_set_warnings(physplan-micro)
 #   target_sources(physplan-micro PRIVATE bm_physics.cpp)
 #   target_link_libraries(physplan-micro PRIVATE physplan::physics)
 # physplan-micro links benchmark_main, so bm_physics.cpp must not define BENCHMARK_MAIN().
+# bm_support.cpp: the paper scenes, their workloads and the ODE-only world, shared by the
+# push-world benchmarks (bm_physics, bm_ode_state, bm_contacts, bm_rules).
 if(TARGET physplan_physics)
-  target_sources(physplan-micro PRIVATE bm_physics.cpp)
+  target_sources(physplan-micro PRIVATE bm_physics.cpp bm_support.cpp bm_ode_state.cpp
+                                        bm_contacts.cpp)
   target_link_libraries(physplan-micro PRIVATE physplan::physics)
   target_compile_definitions(physplan-micro PRIVATE
     PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../scenes")
 endif()
 # end physics --------------------------------------------------------------------------------
+
+# The rules as the propagator's step validator (knowledge) and the paper's metrics (metrics).
+if(TARGET physplan_knowledge)
+  target_sources(physplan-micro PRIVATE bm_rules.cpp)
+  target_link_libraries(physplan-micro PRIVATE physplan::knowledge)
+endif()
+if(TARGET physplan_metrics)
+  target_sources(physplan-micro PRIVATE bm_metrics.cpp)
+  target_link_libraries(physplan-micro PRIVATE physplan::metrics)
+endif()
 
 # `bench`: build physplan-micro and run it: the console table on the terminal, the JSON
 # (--benchmark_out, --benchmark_out_format=json) in PHYSPLAN_BENCH_DIR/physplan-micro.json.

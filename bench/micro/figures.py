@@ -135,6 +135,69 @@ def main(paths):
         if a and b:
             print(f"| {label} | {fmt_ns(ns(a, key))} | {fmt_ns(ns(b, key))} |")
 
+    planner_internals(get)
+    push_world_internals(get)
+    metrics(get)
+
+
+def planner_internals(get):
+    print("\n| EST density (est_density.hpp) | milestones | select, grid 20 | select, grid 1000 | "
+          "add, grid 20 | add, grid 1000 |")
+    print("|---|---|---|---|---|---|")
+    for n, label in ((1 << 10, "1k"), (1 << 15, "32k"), (1 << 20, "1M")):
+        s20, s1k = get(f"EstSelect/grid20/milestones:{n}"), get(f"EstSelect/grid1000/milestones:{n}")
+        a20, a1k = get(f"EstAdd/grid20/milestones:{n}"), get(f"EstAdd/grid1000/milestones:{n}")
+        if s20 and s1k and a20 and a1k:
+            print(f"| | {label} | {fmt_ns(ns(s20))} ({s20['cells']:.0f} cells) | "
+                  f"{fmt_ns(ns(s1k))} ({s1k['cells']:.0f} cells) | {fmt_ns(ns(a20, 'per_add'))} | "
+                  f"{fmt_ns(ns(a1k, 'per_add'))} |")
+    print("\n| KPIECE cells (kpiece_cells.hpp) | cells | select cell + motion, rescore | "
+          "add_motion to a cell | interior share |")
+    print("|---|---|---|---|---|")
+    for n, label in ((64, "64"), (4096, "4096"), (1 << 18, "262k")):
+        sel, add = get(f"KpieceSelect/cells:{n}"), get(f"KpieceAddMotion/cells:{n}")
+        if sel and add:
+            print(f"| | {label} | {fmt_ns(ns(sel))} | {fmt_ns(ns(add))} | {sel['interior']:.1%} |")
+
+
+def push_world_internals(get):
+    scenes = ("paper_a", "paper_b", "paper_c")
+    rows = [("write_state (contacts included)", "OdeState/write", "cpu_time"),
+            ("read_state", "OdeState/read", "cpu_time"),
+            ("write_state + read_state", "OdeState/write_read", "cpu_time"),
+            ("contact query, FCL (physplan)", "Contacts/fcl", "cpu_time"),
+            ("contact query, ODE's collider", "Contacts/ode", "cpu_time"),
+            ("rules, one step (the paper's 4)", "Rules", "cpu_time"),
+            ("(one propagation step, PushPropagate)", "PushPropagate", "per_step")]
+    if not any(get(f"{name}/{scenes[0]}") for _, name, _ in rows[:-1]):
+        return
+    print("\n| push world, per step or state | " + " | ".join(scenes) + " |")
+    print("|---|---|---|---|")
+    for label, name, key in rows:
+        cells = [get(f"{name}/{s}") for s in scenes]
+        if all(cells):
+            print(f"| {label} | " + " | ".join(fmt_ns(ns(c, key)) for c in cells) + " |")
+    fcl = [get(f"Contacts/fcl/{s}") for s in scenes]
+    ode = [get(f"Contacts/ode/{s}") for s in scenes]
+    if all(fcl) and all(ode):
+        print("| contacts found, FCL / ODE | " + " | ".join(
+            f"{f['contacts']:.1f} / {o['contacts']:.1f}" for f, o in zip(fcl, ode)) + " |")
+        print("| ODE's collider / FCL | " + " | ".join(
+            f"{ns(o) / ns(f):.2f}" for f, o in zip(fcl, ode)) + " |")
+
+
+def metrics(get):
+    names = ("action", "power", "smoothness", "duration", "path_length", "summarize")
+    if not get("Metric/action/steps:10000"):
+        return
+    print("\n| metric, trajectory of n steps | 10k | 100k | 1M | per step at 1M |")
+    print("|---|---|---|---|---|")
+    for m in names:
+        cells = [get(f"Metric/{m}/steps:{n}") for n in (10000, 100000, 1000000)]
+        if all(cells):
+            print(f"| {m} | " + " | ".join(fmt_ns(ns(c)) for c in cells)
+                  + f" | {fmt_ns(ns(cells[2]) / 1e6)} |")
+
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:
