@@ -141,6 +141,8 @@ def main(paths):
 
 
 def planner_internals(get):
+    if not (get("EstSelect/grid20/milestones:1024") or get("KpieceSelect/cells:64")):
+        return
     print("\n| EST density (est_density.hpp) | milestones | select, grid 20 | select, grid 1000 | "
           "add, grid 20 | add, grid 1000 |")
     print("|---|---|---|---|---|---|")
@@ -195,8 +197,8 @@ def metrics(get):
     for m in names:
         cells = [get(f"Metric/{m}/steps:{n}") for n in (10000, 100000, 1000000)]
         if all(cells):
-            print(f"| {m} | " + " | ".join(fmt_ns(ns(c)) for c in cells)
-                  + f" | {fmt_ns(ns(cells[2]) / 1e6)} |")
+            per_step = "O(1)" if m == "duration" else fmt_ns(ns(cells[2]) / 1e6)
+            print(f"| {m} | " + " | ".join(fmt_ns(ns(c)) for c in cells) + f" | {per_step} |")
 
 
 if __name__ == "__main__":
