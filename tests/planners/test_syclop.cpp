@@ -8,11 +8,13 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "physplan/planners/registry.hpp"
 #include "physplan/planners/syclop/syclop.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "planner_test_support.hpp"
 
 namespace physplan {
 namespace {
@@ -21,6 +23,7 @@ using point_mass::PointMassSystem;
 using syclop::Decomposition;
 using syclop::LeadGraph;
 using syclop::LowLevelKind;
+using testing_support::FreezablePropagator;
 
 // Region of the point (x, y) in the default 10 x 10 grid over the 10 m x 10 m room.
 Index region_at(const Decomposition& d, Real x, Real y) {
@@ -61,8 +64,10 @@ TEST(SyclopDecomposition, NumbersRegionsRowByRowAndLinksTheEightNeighbours) {
 }
 
 TEST(SyclopDecomposition, FreeVolumeIsLowerWhereTheNarrowPassageWallIs) {
+  syclop::clear_free_volume_cache();  // so that this decomposition measures it
   PointMassSystem system(point_mass::narrow_passage());
   const Decomposition d(system.problem());
+  ASSERT_FALSE(d.free_volume_reused());
   ASSERT_TRUE(d.free_volume_estimated());
   EXPECT_EQ(d.free_volume_checks(), 100 * d.settings().free_volume_samples);
   for (Index r = 0; r < d.region_count(); ++r) {
@@ -99,6 +104,40 @@ TEST(SyclopLead, ShortestAndRandomLeadsAreChainsOfAdjacentRegionsFromStartToGoal
   EXPECT_EQ(lead, std::vector<Index>{start});
 }
 
+TEST(SyclopLead, ShortestLeadIsTheCheapestChainUnderTheEdgeCosts) {
+  PointMassSystem system(point_mass::narrow_passage());
+  const Decomposition d(system.problem());
+  LeadGraph graph(d);
+  Rng rng(9);
+  std::vector<Index> lead;
+  for (int round = 0; round < 20; ++round) {
+    // Estimates as a planner would leave them, a little more each round.
+    for (int i = 0; i < 200; ++i) {
+      graph.add_coverage(static_cast<Index>(rng.uniform_int(0, d.region_count() - 1)),
+                         static_cast<int>(rng.uniform_int(0, d.cells_per_region() - 1)));
+      graph.add_crossing(static_cast<Index>(rng.uniform_int(0, d.edge_count() - 1)),
+                         static_cast<int>(rng.uniform_int(0, d.cells_per_region() - 1)));
+    }
+    const auto from = static_cast<Index>(rng.uniform_int(0, d.region_count() - 1));
+    const auto to = static_cast<Index>(rng.uniform_int(0, d.region_count() - 1));
+    graph.random_lead(from, to, rng, lead);
+    graph.add_lead(lead);
+    // The cheapest cost by Bellman-Ford, against the cost of the lead Dijkstra's search found.
+    std::vector<Real> best(static_cast<std::size_t>(d.region_count()), 1e300);
+    best[from] = 0.0;
+    for (Index pass = 0; pass < d.region_count(); ++pass)
+      for (Index e = 0; e < d.edge_count(); ++e)
+        best[d.edge_target(e)] =
+            std::min(best[d.edge_target(e)], best[d.edge_source(e)] + graph.edge_cost(e));
+    graph.shortest_lead(from, to, lead);
+    expect_chain(d, lead, from, to);
+    Real cost = 0.0;
+    for (std::size_t i = 0; i + 1 < lead.size(); ++i)
+      cost += graph.edge_cost(d.find_edge(lead[i], lead[i + 1]));
+    EXPECT_NEAR(cost, best[to], 1e-9 * best[to]) << "round " << round;
+  }
+}
+
 TEST(SyclopLead, ShortestLeadGoesAroundRegionsWithoutFreeVolume) {
   PointMassSystem system(point_mass::open_field());
   const Decomposition d(system.problem());
@@ -119,25 +158,32 @@ TEST(SyclopLead, EdgeCostGrowsWithSelectionsAndFallsWithConnection) {
   ASSERT_NE(edge, kNoIndex);
   const Real fresh = graph.edge_cost(edge);
 
-  // Before the tree crosses it, each lead through the edge makes it dearer.
+  // Each lead through the edge makes it dearer (sel_ij, the paper's nsel)...
   const std::vector<Index> lead{a, b};
   graph.add_lead(lead);
   const Real once = graph.edge_cost(edge);
   graph.add_lead(lead);
   EXPECT_GT(once, fresh);
   EXPECT_GT(graph.edge_cost(edge), once);
+  EXPECT_EQ(graph.edge_lead_inclusions(edge), 2);
 
-  // Once crossed, selections count crossings: more crossings in the same spot, dearer...
+  // ...crossings into new coverage cells of b (progress, conn_ij) make it cheaper...
+  const Real before_progress = graph.edge_cost(edge);
   EXPECT_TRUE(graph.add_crossing(edge, 0));
+  EXPECT_LT(graph.edge_cost(edge), before_progress);
+  // ...crossings in the same spot change nothing...
   const Real crossed = graph.edge_cost(edge);
   EXPECT_FALSE(graph.add_crossing(edge, 0));
-  EXPECT_GT(graph.edge_cost(edge), crossed);
-  // ...while crossings into new coverage cells (progress) make it cheaper.
-  const Real before_progress = graph.edge_cost(edge);
+  EXPECT_EQ(graph.edge_cost(edge), crossed);
   EXPECT_TRUE(graph.add_crossing(edge, 5));
-  EXPECT_LT(graph.edge_cost(edge), before_progress);
+  EXPECT_LT(graph.edge_cost(edge), crossed);
   EXPECT_EQ(graph.edge_crossings(edge), 3);
   EXPECT_EQ(graph.edge_coverage(edge), 2);
+  // ...and a lead that includes the edge again, however often it was crossed, is dearer still:
+  // a failing lead becomes expensive.
+  const Real before_lead = graph.edge_cost(edge);
+  graph.add_lead(lead);
+  EXPECT_GT(graph.edge_cost(edge), before_lead);
 
   // Region weights fall with selections and with coverage.
   const Real w0 = graph.region_weight(a);
@@ -279,6 +325,7 @@ TEST(SyclopLowLevel, EstSelectsNodesInSparseCellsMoreOften) {
 TEST(Syclop, EstimatesFreeVolumeOncePerPlannerNotOncePerRun) {
   PointMassSystem system(point_mass::narrow_passage());
   for (const LowLevelKind kind : {LowLevelKind::kRrt, LowLevelKind::kEst}) {
+    syclop::clear_free_volume_cache();
     Syclop planner(system.problem(), kind, {.seed = 2});
     EXPECT_EQ(planner.free_volume_estimates(), 0);
     const PlannerResult first = planner.solve({.max_iterations = 30000});
@@ -299,7 +346,117 @@ TEST(Syclop, EstimatesFreeVolumeOncePerPlannerNotOncePerRun) {
     const PlannerResult shared = sharing.solve({.max_iterations = 30000});
     EXPECT_EQ(sharing.free_volume_estimates(), 0);
     EXPECT_EQ(shared.path.states, first.path.states);
+
+    // Without sharing by hand, a fresh planner on a fresh identical system (the next run of a
+    // benchmark) finds the estimate in the process-wide cache, by the problem's environment key.
+    PointMassSystem next_run(point_mass::narrow_passage());
+    Syclop fresh(next_run.problem(), kind, {.seed = 2});
+    const PlannerResult cached = fresh.solve({.max_iterations = 30000});
+    EXPECT_EQ(fresh.free_volume_estimates(), 0);
+    ASSERT_NE(fresh.decomposition(), nullptr);
+    EXPECT_TRUE(fresh.decomposition()->free_volume_reused());
+    EXPECT_EQ(fresh.decomposition()->free_volume_checks(), 0);
+    EXPECT_EQ(cached.path.states, first.path.states) << "a cached estimate is the same numbers";
+    EXPECT_EQ(syclop::free_volume_cache_stats().estimates, 1);
   }
+}
+
+TEST(SyclopDecomposition, TheFreeVolumeCacheIsKeyedByWhatTheEstimateReads) {
+  syclop::clear_free_volume_cache();
+  PointMassSystem system(point_mass::narrow_passage());
+  const Problem problem = system.problem();
+  ASSERT_NE(problem.environment_key, 0u);
+  const Decomposition first(problem);
+  EXPECT_FALSE(first.free_volume_reused());
+  const Decomposition again(problem);
+  EXPECT_TRUE(again.free_volume_reused());
+  for (Index r = 0; r < first.region_count(); ++r)
+    EXPECT_EQ(again.free_volume(r), first.free_volume(r)) << "region " << r;
+
+  // Another start state, other settings, another scene: estimated anew.
+  Problem moved = problem;
+  moved.start = {2.0, 1.0, 0.0, 0.0};
+  EXPECT_FALSE(Decomposition(moved).free_volume_reused());
+  EXPECT_FALSE(Decomposition(problem, {.free_volume_samples = 32}).free_volume_reused());
+  EXPECT_FALSE(Decomposition(problem, {.grid_columns = 5}).free_volume_reused());
+  EXPECT_TRUE(Decomposition(problem, {.coverage_cells = 4}).free_volume_reused())
+      << "coverage cells do not enter the estimate";
+  PointMassSystem other(point_mass::open_field());
+  EXPECT_NE(other.problem().environment_key, problem.environment_key);
+  EXPECT_FALSE(Decomposition(other.problem()).free_volume_reused());
+  PointMassSystem twin(point_mass::narrow_passage());
+  EXPECT_EQ(twin.problem().environment_key, problem.environment_key);
+  EXPECT_TRUE(Decomposition(twin.problem()).free_volume_reused());
+
+  // An unnamed environment (key 0) is never shared: each decomposition spends its checks.
+  Problem unnamed = problem;
+  unnamed.environment_key = 0;
+  for (int i = 0; i < 2; ++i) {
+    const Decomposition d(unnamed);
+    EXPECT_FALSE(d.free_volume_reused());
+    EXPECT_EQ(d.free_volume_checks(), d.region_count() * d.settings().free_volume_samples);
+  }
+  const syclop::FreeVolumeCacheStats stats = syclop::free_volume_cache_stats();
+  EXPECT_EQ(stats.estimates, 5);
+  EXPECT_EQ(stats.reuses, 3);
+  EXPECT_EQ(stats.entries, 5u);
+}
+
+TEST(SyclopDecomposition, TheFreeVolumeCacheServesThreadsAlike) {
+  syclop::clear_free_volume_cache();
+  constexpr int kThreads = 4;
+  std::vector<std::vector<Real>> volumes(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&volumes, t] {
+      PointMassSystem system(point_mass::narrow_passage());  // one system a thread
+      const Decomposition d(system.problem());
+      for (Index r = 0; r < d.region_count(); ++r) volumes[t].push_back(d.free_volume(r));
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (int t = 1; t < kThreads; ++t) EXPECT_EQ(volumes[t], volumes[0]) << "thread " << t;
+  const syclop::FreeVolumeCacheStats stats = syclop::free_volume_cache_stats();
+  EXPECT_EQ(stats.estimates + stats.reuses, kThreads);
+  EXPECT_EQ(stats.entries, 1u);
+}
+
+TEST(Syclop, RestartsAfterAWindowWithoutProgressThatDoublesEachTime) {
+  PointMassSystem system(point_mass::narrow_passage());
+  FreezablePropagator propagator(system.propagator());
+  Problem problem = system.problem();
+  problem.propagator = &propagator;  // (is_valid() unchanged: the environment key still holds)
+  for (const LowLevelKind kind : {LowLevelKind::kRrt, LowLevelKind::kEst}) {
+    Syclop planner(problem, kind, {.restart_after = 100, .seed = 4});
+    propagator.frozen = false;
+    for (int i = 0; i < 50; ++i) ASSERT_EQ(planner.step(), StepOutcome::kContinue);
+    ASSERT_GT(planner.tree().size(), 1);
+    // From now on nothing comes nearer the goal: a restart at most 100 iterations on (the best
+    // node may be older), then one 200 iterations after that, then 400 after that.
+    propagator.frozen = true;
+    std::vector<std::int64_t> restarted_at;
+    while (planner.counters().iterations < 50 + 100 + 200 + 400 + 1) {
+      const std::int64_t restarts = planner.syclop_counters().restarts;
+      planner.step();
+      if (planner.syclop_counters().restarts == restarts) continue;
+      restarted_at.push_back(planner.counters().iterations - 1);
+      EXPECT_EQ(planner.tree().size(), 1) << "a restart starts again from the root";
+    }
+    ASSERT_EQ(restarted_at.size(), 3u) << planner.name();
+    EXPECT_LE(restarted_at[0], 150);
+    EXPECT_EQ(restarted_at[1] - restarted_at[0], 200);
+    EXPECT_EQ(restarted_at[2] - restarted_at[1], 400);
+    EXPECT_EQ(planner.free_volume_estimates() + planner.decomposition()->free_volume_reused(), 1)
+        << "a restart keeps the free volume";
+    // And it plans again as before once motions take steps again.
+    propagator.frozen = false;
+    EXPECT_TRUE(planner.solve({.max_iterations = 30000}).solved()) << planner.name();
+  }
+  // restart_after = 0: never.
+  propagator.frozen = true;
+  Syclop never(problem, LowLevelKind::kRrt, {.restart_after = 0, .seed = 4});
+  never.solve({.max_iterations = 3000});
+  EXPECT_EQ(never.syclop_counters().restarts, 0);
 }
 
 TEST(Syclop, RejectsASharedDecompositionOfAnotherPlane) {
@@ -387,6 +544,12 @@ TEST(Syclop, RejectsBadSettingsNamingTheField) {
   EXPECT_NO_THROW(make_planner("syclop-rrt", system.problem(), {{"nearest", "linear"}}));
   EXPECT_THROW(make_planner("syclop-est", system.problem(), {{"nearest", "linear"}}),
                std::invalid_argument);  // EST has no nearest-neighbour structure
+  try {
+    Syclop(system.problem(), LowLevelKind::kRrt, {.restart_after = -1});
+    ADD_FAILURE() << "accepted restart_after = -1";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("restart_after"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

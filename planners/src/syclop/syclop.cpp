@@ -26,6 +26,9 @@ void SyclopSettings::validate() const {
   check(num_tree_expansions >= 1 && num_tree_expansions <= 100000,
         "SyclopSettings.num_tree_expansions = " + std::to_string(num_tree_expansions) +
             ": expected a value in [1, 100000]");
+  check(restart_after >= 0 && restart_after <= 1000000000,
+        "SyclopSettings.restart_after = " + std::to_string(restart_after) +
+            ": expected a value in [0, 1000000000]");
   decomposition.validate();
 }
 
@@ -41,6 +44,9 @@ std::string name_of(syclop::LowLevelKind kind) {
 
 // Enough goal samples to find every region a goal disc overlaps, and how often.
 constexpr int kGoalRegionSamples = 16;
+
+// Step 6's window stops doubling here (2^50 iterations: never, in practice).
+constexpr std::int64_t kLongestRestartWindow = std::int64_t{1} << 50;
 }  // namespace
 
 Syclop::Syclop(const Problem& problem, syclop::LowLevelKind low_level,
@@ -82,7 +88,7 @@ void Syclop::setup() {
   if (decomposition_ == nullptr) {
     own_decomposition_.emplace(problem_, settings_.decomposition);
     decomposition_ = &*own_decomposition_;
-    ++free_volume_estimates_;
+    if (own_decomposition_->free_volume_checks() > 0) ++free_volume_estimates_;
   }
   if (!graph_) {
     graph_.emplace(*decomposition_);
@@ -96,16 +102,30 @@ void Syclop::setup() {
     lead_position_.assign(static_cast<std::size_t>(decomposition_->region_count()), kNoIndex);
     is_available_.assign(static_cast<std::size_t>(decomposition_->region_count()), 0);
   }
+  restart_window_ = settings_.restart_after;
+  plant();
+}
+
+void Syclop::plant() {
   const Index root = low_level_->add_root(problem_.start);
   start_region_ = tree_.location[root].region;
   graph_->add_coverage(start_region_, tree_.location[root].cell);
   best_node_ = root;
+  best_since_ = counters_.iterations;
   counters_.tree_size = tree_.tree.size();
   find_goal_regions();
   phase_ = Phase::kNewLead;
 }
 
 StepOutcome Syclop::iterate() {
+  // Step 6: a restart, when no node has come nearer the goal for the whole window.
+  if (restart_window_ > 0 && counters_.iterations - best_since_ >= restart_window_) {
+    drop_tree();
+    plant();
+    ++syclop_counters_.restarts;
+    restart_window_ = std::min(2 * restart_window_, kLongestRestartWindow);
+  }
+
   // Steps 1 and 2, when the previous lead is done with.
   if (phase_ == Phase::kNewLead) {
     compute_lead();
@@ -212,12 +232,14 @@ void Syclop::learn_from(const Expansion& expansion) {
   }
   if (lead_position_[where.region] != kNoIndex && is_available_[where.region] == 0)
     make_available(where.region);
-  if (tree_.goal_distance[expansion.node] < tree_.goal_distance[best_node_])
+  if (tree_.goal_distance[expansion.node] < tree_.goal_distance[best_node_]) {
     best_node_ = expansion.node;
+    best_since_ = counters_.iterations;
+  }
   counters_.tree_size = tree_.tree.size();
 }
 
-void Syclop::reset() {
+void Syclop::drop_tree() {
   tree_.clear();
   if (low_level_) low_level_->clear();
   if (graph_) graph_->clear();
@@ -229,6 +251,10 @@ void Syclop::reset() {
   best_node_ = kNoIndex;
   start_region_ = kNoIndex;
   phase_ = Phase::kNewLead;
+}
+
+void Syclop::reset() {
+  drop_tree();
   syclop_counters_ = {};
 }
 

@@ -9,9 +9,18 @@
 // The decomposition also estimates each region's free volume, once, when it is built: the share
 // of free_volume_samples validity checks in the region that pass (see estimate_free_volume()).
 // It is immutable afterwards, so one decomposition can serve several planners on one problem.
+//
+// Free volume is estimated once per problem, not once per run: when the problem names its
+// environment (Problem::environment_key != 0), the estimate is kept in a small process-wide,
+// thread-safe cache, keyed by everything it depends on (the environment key, the start state the
+// samples are written into, the plane and its coordinates, grid_columns, grid_rows and
+// free_volume_samples), and a later decomposition of the same problem, e.g. the next run of a
+// benchmark on a fresh system, copies it instead of spending the validity checks again. The
+// estimate is deterministic, so a copy and a fresh estimate are the same numbers.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -89,7 +98,10 @@ class Decomposition {
   // Whether free volume was measured (false: the projection is not a CoordinateProjection, so no
   // state can be built from a point, and every region counts as entirely free).
   bool free_volume_estimated() const { return free_volume_estimated_; }
-  // How many validity checks the estimate spent (region_count() * free_volume_samples, or 0).
+  // Whether the estimate was copied from the process-wide cache rather than measured here.
+  bool free_volume_reused() const { return free_volume_reused_; }
+  // How many validity checks this decomposition spent (region_count() * free_volume_samples, or
+  // 0 when the estimate was reused or not made).
   std::int64_t free_volume_checks() const { return free_volume_checks_; }
 
   // Bridges between the plane and states / metric keys, available when the projection and the
@@ -116,7 +128,20 @@ class Decomposition {
   std::vector<Index> first_edge_, edge_source_, edge_target_;
   std::vector<Real> free_volume_;
   bool free_volume_estimated_ = false;
+  bool free_volume_reused_ = false;
   std::int64_t free_volume_checks_ = 0;
 };
+
+// The process-wide free-volume cache (see above): what it has done since the process started
+// or since clear_free_volume_cache(). It keeps at most kFreeVolumeCacheEntries estimates, the
+// oldest going first.
+inline constexpr std::size_t kFreeVolumeCacheEntries = 64;
+struct FreeVolumeCacheStats {
+  std::int64_t estimates = 0;  // decompositions that measured free volume for a named problem
+  std::int64_t reuses = 0;     // decompositions that copied an estimate instead
+  std::size_t entries = 0;     // estimates held now
+};
+FreeVolumeCacheStats free_volume_cache_stats();
+void clear_free_volume_cache();  // forgets the estimates and zeroes the counts
 
 }  // namespace physplan::syclop

@@ -8,14 +8,15 @@
 //   alpha_i               = 1 / ((1 + cov_i) * freeVol_i^4)
 //   edge cost      a_ij   = (1 + sel_ij^2) / (1 + conn_ij^2) * alpha_i * alpha_j      (the lead)
 //
-// where sel_ij counts the edge's crossings once the tree has crossed it, and until then the
-// leads that included it (Plaku, Kavraki and Vardi 2010, section IV; OMPL's Syclop). Costs are
-// computed from the current estimates whenever a lead is computed.
+// where sel_ij counts the leads that included the edge, crossed or not (Plaku, Kavraki and Vardi
+// 2010, section IV: a lead followed again and again without conn growing becomes expensive, and
+// another lead is tried; OMPL's Syclop counts the edge's crossings instead once the tree has
+// crossed it, so a crossed edge of a failing lead never gets dearer). The alphas and the edges'
+// factors are kept up to date as the estimates change, so a lead costs one Dijkstra search.
 #pragma once
 
 #include <cstdint>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "physplan/planners/syclop/decomposition.hpp"
@@ -36,14 +37,14 @@ class LeadGraph {
   bool add_coverage(Index region, int cell);
   bool add_crossing(Index edge, int cell);
   void add_selection(Index region) { ++region_selections_[region]; }
-  // Counts a lead's inclusion of each of its edges that the tree has not crossed yet.
+  // Counts a lead's inclusion of each of its edges (sel_ij).
   void add_lead(std::span<const Index> lead);
 
   int coverage(Index region) const { return region_coverage_[region]; }
   int selections(Index region) const { return region_selections_[region]; }
   int edge_coverage(Index edge) const { return edge_coverage_[edge]; }
-  int edge_crossings(Index edge) const { return edge_crossings_[edge]; }
-  int edge_lead_inclusions(Index edge) const { return edge_inclusions_[edge]; }
+  int edge_crossings(Index edge) const { return edge_crossings_[edge]; }         // (for pictures)
+  int edge_lead_inclusions(Index edge) const { return edge_inclusions_[edge]; }  // sel_ij
 
   // The weights above.
   Real region_weight(Index region) const;
@@ -62,6 +63,8 @@ class LeadGraph {
   void update_edge_factor(Index edge);
   static bool set_bit(std::vector<std::uint64_t>& bits, std::size_t first_word, int cell);
   void trace_back(Index from, Index to, std::vector<Index>& lead) const;
+  void sift_up(std::size_t i);
+  void sift_down(std::size_t i);
 
   const Decomposition& decomposition_;
   std::vector<Real> free_volume4_;  // freeVol^4 per region, fixed
@@ -69,11 +72,19 @@ class LeadGraph {
   std::vector<std::uint64_t> region_bits_, edge_bits_;
   std::vector<int> region_coverage_, region_selections_;
   std::vector<int> edge_coverage_, edge_crossings_, edge_inclusions_;
-  std::vector<Real> edge_factor_;  // (1 + sel^2) / (1 + conn^2) per edge
-  // Search scratch, sized once.
-  std::vector<Real> alpha_, distance_;
-  std::vector<Index> parent_, stack_, shuffled_;
-  std::vector<std::pair<Real, Index>> heap_;
+  // Per edge, what the search reads: its target and its own part of the cost, (1 + sel^2) /
+  // (1 + conn^2), in single precision (the search sums in double). Packed so that a search, run
+  // between propagations that have evicted it from the caches, reads few cache lines.
+  struct Arc {
+    Index target;
+    float factor;
+  };
+  std::vector<Arc> arcs_;
+  std::vector<Real> alpha_;  // per region
+  // Search scratch, sized once: distances, parents, and an indexed binary heap of regions (at
+  // most one entry a region, heap_position_ -1 outside it, -2 once settled).
+  std::vector<Real> distance_;
+  std::vector<Index> parent_, stack_, shuffled_, heap_, heap_position_;
 };
 
 // Region selection: one of `regions`, with probability proportional to its region_weight().

@@ -19,11 +19,28 @@
 //      region the tree reaches becomes available. Stop when a node satisfies the goal.
 //   5. Next: back to 3, num_region_expansions times a lead, then back to 1; back to 1 early, with
 //      probability prob_abandon_lead_early, after a region whose expansion improved no estimate.
+//   6. Restart (not in the paper): after restart_after iterations in which no node came nearer the
+//      goal, drop the tree and the estimates and start again from 0 (the window doubles each
+//      time).
 //
 // Deviations from the paper (and from OMPL's Syclop where it departs from the paper):
-//   - Free volume is estimated once per planner and kept across clear() (or built once and
-//     shared, see the second constructor), from a few deterministic validity checks per region
-//     (decomposition.hpp); OMPL spends 100,000 random checks on every run.
+//   - Free volume is estimated once per problem: kept across clear() and restarts, shared
+//     between planners through a process-wide cache when the problem names its environment
+//     (Problem::environment_key), or built once and shared by hand (the second constructor);
+//     from a few deterministic validity checks per region (decomposition.hpp). OMPL spends
+//     100,000 random checks on every run.
+//   - Edge selections sel_ij count every lead that included the edge, as the paper's nsel does,
+//     so that a lead followed again and again without progress becomes expensive (lead.hpp);
+//     OMPL counts crossings instead once an edge is crossed, so a crossed edge of a failing lead
+//     never gets dearer.
+//   - Restarts (step 6). The paper takes every tree node to be extendable. In a push world a
+//     branch can be a dead end: a cube pushed to rest against a wall can make ODE's solver fail
+//     at every step from then on, whatever the robot does, and every descendant inherits the
+//     cube. If that branch holds the only corridor to the goal (paper scene a), every lead runs
+//     through its regions, the available regions are its frontier, and no estimate can route
+//     around it: SyCLoP-RRT expanded such a frontier for 60 s (829,475 iterations) without
+//     coming nearer than 64 to the goal. Dropping the tree after restart_after iterations
+//     without progress bounds that; the doubling window keeps the planner complete.
 //   - Connection estimates come from every region boundary the new motion really crossed (its
 //     per-step states); OMPL credits the edge from the selected region to the new node's region.
 //   - Edge costs are recomputed from the current estimates for every lead (OMPL refreshes an
@@ -57,6 +74,7 @@ struct SyclopSettings {
   int num_region_expansions = 100;             // step 5: selections a lead, in [1, 100000]
   int num_tree_expansions = 1;                 // step 4: expansions a selection, in [1, 100000]
   Real prob_abandon_lead_early = 0.25;         // step 5: after no improvement, in [0, 1]
+  std::int64_t restart_after = 20000;          // step 6: iterations, in [0, 1e9]; 0: never
   NearestKind nearest = NearestKind::kKdTree;  // SyCLoP-RRT's nearest neighbours (same answers)
   std::uint64_t seed = 1;                      // the planner's random generator (both layers)
   // Step 0: 10 x 10 regions, their coverage cells and free-volume checks (decomposition.hpp).
@@ -73,6 +91,7 @@ struct SyclopCounters {
   std::int64_t abandoned_leads = 0;    // step 5: abandoned early
   std::int64_t region_selections = 0;  // step 3
   std::int64_t crossings = 0;          // step 4: region boundaries crossed by new motions
+  std::int64_t restarts = 0;           // step 6
 };
 
 class Syclop final : public Planner, private syclop::PropagationHost {
@@ -88,8 +107,8 @@ class Syclop final : public Planner, private syclop::PropagationHost {
 
   const SyclopSettings& settings() const { return settings_; }
   const SyclopCounters& syclop_counters() const { return syclop_counters_; }
-  // How often this planner estimated free volume: 1 from its first step() on, also after clear()
-  // (0 with a shared decomposition).
+  // How often this planner estimated free volume itself: 1 from its first step() on, also after
+  // clear() and restarts; 0 with a shared decomposition or an estimate from the cache.
   int free_volume_estimates() const { return free_volume_estimates_; }
 
   // What the tutorials draw; the decomposition and the lead graph exist from the first step().
@@ -113,6 +132,8 @@ class Syclop final : public Planner, private syclop::PropagationHost {
 
   int propagate_motion(StateView from, ControlView u, int steps, MutableStateView to,
                        MutableStateView trajectory) override;
+  void plant();      // the root, the start's and the goal's regions (end of step 0)
+  void drop_tree();  // forgets the tree and the estimates
   void find_goal_regions();
   Index pick_goal_region();
   void compute_lead();
@@ -143,6 +164,8 @@ class Syclop final : public Planner, private syclop::PropagationHost {
   std::vector<Index> lead_position_;  // per region: its place in the lead, or kNoIndex
   std::vector<char> is_available_;    // per region
   Index best_node_ = kNoIndex;        // the node nearest the goal so far
+  std::int64_t best_since_ = 0;       // the iteration that found it (step 6)
+  std::int64_t restart_window_ = 0;   // step 6: the current window
   SyclopCounters syclop_counters_;
   std::vector<Real> goal_key_;  // scratch
 };
