@@ -152,6 +152,7 @@ std::unique_ptr<Planner> make_syclop(const Problem& problem, Parameters& p,
   s.num_region_expansions = syclop_int_setting(p, "num_region_expansions", s.num_region_expansions);
   s.num_tree_expansions = syclop_int_setting(p, "num_tree_expansions", s.num_tree_expansions);
   s.prob_abandon_lead_early = p.get_real("prob_abandon_lead_early", s.prob_abandon_lead_early);
+  s.restart_after = p.get_int("restart_after", s.restart_after);  // validate() checks the range
   if (low_level == syclop::LowLevelKind::kRrt)
     s.nearest = parse_nearest(p.get_string("nearest", "kdtree"));
   s.seed = p.get_seed("seed", s.seed);

@@ -532,7 +532,11 @@ TEST(Syclop, RejectsBadSettingsNamingTheField) {
                                                           {"prob_keep_adding_available", "-1"},
                                                           {"prob_abandon_lead_early", "2"},
                                                           {"num_region_expansions", "0"},
-                                                          {"num_tree_expansions", "99999999999"}}) {
+                                                          {"num_tree_expansions", "99999999999"},
+                                                          {"restart_after", "-1"},
+                                                          {"restart_after", "2000000000"},
+                                                          {"restart_after", "1.5"},
+                                                          {"restart_after", "often"}}) {
       try {
         make_planner(name, system.problem(), {{key, value}});
         ADD_FAILURE() << name << " accepted " << key << " = " << value;
@@ -549,6 +553,23 @@ TEST(Syclop, RejectsBadSettingsNamingTheField) {
     ADD_FAILURE() << "accepted restart_after = -1";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("restart_after"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a number of iterations in [0, 1000000000]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Syclop, RegistryTakesRestartAfterAsText) {
+  PointMassSystem system(point_mass::open_field());
+  for (const char* name : {"syclop-rrt", "syclop-est"}) {
+    const auto restart_after = [&](const ParameterMap& settings) {
+      const auto planner = make_planner(name, system.problem(), settings);
+      return dynamic_cast<const Syclop&>(*planner).settings().restart_after;
+    };
+    EXPECT_EQ(restart_after({}), SyclopSettings{}.restart_after) << name;
+    EXPECT_EQ(restart_after({{"restart_after", "500"}}), 500) << name;
+    EXPECT_EQ(restart_after({{"restart_after", "0"}}), 0) << name << ": 0 means never";
+    EXPECT_EQ(restart_after({{"restart_after", "1000000000"}}), 1000000000) << name;
   }
 }
 

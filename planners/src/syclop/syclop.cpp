@@ -28,7 +28,7 @@ void SyclopSettings::validate() const {
             ": expected a value in [1, 100000]");
   check(restart_after >= 0 && restart_after <= 1000000000,
         "SyclopSettings.restart_after = " + std::to_string(restart_after) +
-            ": expected a value in [0, 1000000000]");
+            ": expected a number of iterations in [0, 1000000000] (0: never restart)");
   decomposition.validate();
 }
 
