@@ -3,8 +3,9 @@
 #include "physplan/physics/push_system.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
+
+#include "physplan/fingerprint.hpp"
 
 namespace physplan::physics {
 
@@ -49,19 +50,12 @@ std::unique_ptr<StateSpace> make_state_space(const Scene& scene) {
                                       std::move(names));
 }
 
-// The scene's fingerprint (Problem::environment_key): FNV-1a over every number, enum and string
-// of the scene but its file name, description and line numbers, SplitMix64-finalised. It covers
-// more than validity reads (masses, friction, the goal), which only makes equal keys rarer.
-class SceneHasher {
+// The scene's fingerprint (Problem::environment_key): every number, enum and string of the scene
+// but its file name, description and line numbers (physplan/fingerprint.hpp). It covers more
+// than validity reads (masses, friction, the goal), which only makes equal keys rarer.
+class SceneHasher : public Fingerprint {
  public:
-  void add(double v) { add_bits(static_cast<std::uint64_t>(std::bit_cast<std::int64_t>(v))); }
-  void add(int v) { add_bits(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
-  void add(std::size_t v) { add_bits(static_cast<std::uint64_t>(v)); }
-  void add(bool v) { add_bits(v ? 1 : 0); }
-  void add(const std::string& text) {
-    add(text.size());
-    for (const char c : text) byte(static_cast<unsigned char>(c));
-  }
+  using Fingerprint::add;
   void add(const Eigen::Vector2d& v) {
     add(v.x());
     add(v.y());
@@ -75,20 +69,6 @@ class SceneHasher {
     add(range[0]);
     add(range[1]);
   }
-  std::uint64_t key() const {
-    std::uint64_t z = h_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return z == 0 ? 1 : z;  // 0 would mean "unknown"
-  }
-
- private:
-  void byte(unsigned char b) { h_ = (h_ ^ b) * 1099511628211ULL; }
-  void add_bits(std::uint64_t bits) {
-    for (int i = 0; i < 8; ++i) byte(static_cast<unsigned char>(bits >> (8 * i)));
-  }
-  std::uint64_t h_ = 1469598103934665603ULL;
 };
 
 std::uint64_t scene_key(const Scene& scene) {
@@ -240,8 +220,19 @@ Problem PushSystem::problem() {
   p.start = start_;
   p.min_control_steps = scene_.planning.min_control_steps;
   p.max_control_steps = scene_.planning.max_control_steps;
-  p.environment_key = propagator_->validator() == nullptr ? environment_key_ : 0;
+  p.environment_key = environment_key();
   return p;
+}
+
+std::uint64_t PushSystem::environment_key() const {
+  const StepValidator* validator = propagator_->validator();
+  if (validator == nullptr) return environment_key_;
+  const std::uint64_t rules = validator->fingerprint();
+  if (rules == 0) return 0;  // a validator that cannot say what it checks: unknown
+  Fingerprint f;
+  f.add(environment_key_);
+  f.add(rules);
+  return f.key();
 }
 
 int PushSystem::state_offset(int body_index) const {

@@ -34,9 +34,10 @@ struct Problem {
   // for one on the other, across runs, systems and threads (SyCLoP shares its decomposition's
   // free volume per key, start state and decomposition settings; see syclop/decomposition.hpp).
   // 0 means unknown: nothing is shared. Systems fill it (point_mass::PointMassSystem and
-  // physics::PushSystem hash their scene; PushSystem gives 0 while a step validator is plugged
-  // in, as it cannot fingerprint the validator's rules). Whoever changes what is_valid() answers,
-  // e.g. by swapping in another propagator, must set the key to 0 or to a key of their own.
+  // physics::PushSystem hash their scene, PushSystem with its step validator's fingerprint, or
+  // 0 if the validator has none; see physplan/fingerprint.hpp). Whoever changes what is_valid()
+  // answers, e.g. by swapping in another propagator, must set the key to 0 or to a key of their
+  // own.
   std::uint64_t environment_key = 0;
 
   Real step_size() const { return propagator->step_size(); }

@@ -2,9 +2,10 @@
 #include "physplan/systems/point_mass.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
+
+#include "physplan/fingerprint.hpp"
 
 namespace physplan::point_mass {
 
@@ -142,29 +143,21 @@ Scene validated(Scene s) {
   return s;
 }
 
-// The scene's fingerprint (Problem::environment_key): FNV-1a over the bit patterns of all its
-// numbers (the name aside), SplitMix64-finalised. It covers more than is_valid() reads (start,
-// goal, forces), which only makes equal keys rarer, never wrong.
+// The scene's fingerprint (Problem::environment_key): all its numbers (the name aside). It covers
+// more than is_valid() reads (start, goal, forces), which only makes equal keys rarer, never
+// wrong.
 std::uint64_t scene_key(const Scene& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto add = [&](auto value) {
-    const auto bits =
-        static_cast<std::uint64_t>(std::bit_cast<std::int64_t>(static_cast<double>(value)));
-    for (int byte = 0; byte < 8; ++byte) h = (h ^ ((bits >> (8 * byte)) & 0xFF)) * 1099511628211ULL;
-  };
+  Fingerprint f;
   for (const Real v :
        {s.x_min, s.x_max, s.y_min, s.y_max, s.max_speed, s.max_force, s.mass, s.step_size,
         s.velocity_weight, s.start[0], s.start[1], s.goal[0], s.goal[1], s.goal_radius})
-    add(v);
-  add(s.min_control_steps);
-  add(s.max_control_steps);
-  add(s.obstacles.size());
+    f.add(v);
+  f.add(s.min_control_steps);
+  f.add(s.max_control_steps);
+  f.add(s.obstacles.size());
   for (const Box& b : s.obstacles)
-    for (const Real v : {b.x_min, b.y_min, b.x_max, b.y_max}) add(v);
-  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-  h ^= h >> 31;
-  return h == 0 ? 1 : h;  // 0 would mean "unknown"
+    for (const Real v : {b.x_min, b.y_min, b.x_max, b.y_max}) f.add(v);
+  return f.key();
 }
 }  // namespace
 

@@ -9,6 +9,7 @@
 //   - whether the goal region is occupied, and by which body.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct AbstractKnowledge {
   // A readable summary: one line per movable body, and the goal.
   std::string describe() const;
 };
+
+// A fingerprint of every field above (physplan/fingerprint.hpp): equal knowledge, equal key.
+std::uint64_t fingerprint(const AbstractKnowledge& knowledge);
 
 // `angle_tolerance_deg`: a face is a manipulation region when its normal is within this angle of
 // the allowed axis.

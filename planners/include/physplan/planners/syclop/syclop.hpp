@@ -26,7 +26,8 @@
 // Deviations from the paper (and from OMPL's Syclop where it departs from the paper):
 //   - Free volume is estimated once per problem: kept across clear() and restarts, shared
 //     between planners through a process-wide cache when the problem names its environment
-//     (Problem::environment_key), or built once and shared by hand (the second constructor);
+//     (Problem::environment_key; in a push world with the paper's rules it includes the rule
+//     set's fingerprint), or built once and shared by hand (the second constructor);
 //     from a few deterministic validity checks per region (decomposition.hpp). OMPL spends
 //     100,000 random checks on every run.
 //   - Edge selections sel_ij count every lead that included the edge, as the paper's nsel does,
