@@ -8,6 +8,7 @@ add_executable(physplan-micro
   bm_tree.cpp
   bm_grid.cpp
   bm_point_mass.cpp
+  bm_syclop_lead.cpp    # SyCLoP's lead (Dijkstra) and free volume against the number of regions
   heap_counter.cpp      # counting operator new/delete: allocations per step, bytes per node
 )
 target_link_libraries(physplan-micro PRIVATE physplan::planners benchmark::benchmark_main)
