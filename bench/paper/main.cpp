@@ -9,6 +9,7 @@
 // Every run is seeded from --seed and its identity (scene, planner, run index), appended to
 // DIR/results.jsonl as soon as it finishes, and checked by replaying its controls from the start
 // under the paper's rules. At the end DIR holds the tables, CSV, OMPL logs and figures.
+#include <malloc.h>
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -33,6 +34,19 @@ std::vector<std::string> split(const std::string& text) {
 // limit, the one of OMPL's reference run, only bounds a rare slow run. --time-limit 500 gives
 // the paper's.
 constexpr double kDefaultTimeLimit = 60.0;
+
+// Keeps freed memory in the process for the next run. Each run builds a fresh planner whose tree
+// reserves about 18 MB on a paper scene (Tree::kInitialCapacity nodes of 584 B); with glibc's
+// defaults that is an mmap, touched
+// page by page, and a munmap at the end of the run. With two workers in one process those page
+// faults and unmaps serialise on the process's memory map, and each unmap interrupts the other
+// core to flush its TLB: on the team's 2-vCPU VM every run took 16 % longer with two workers than
+// alone, while two separate processes did not slow each other (bench/README.md). Retained, a run
+// reuses pages an earlier run already touched.
+void retain_freed_memory() {
+  mallopt(M_MMAP_MAX, 0);         // every chunk from the heap, so a free keeps its pages
+  mallopt(M_TRIM_THRESHOLD, -1);  // and the heap is never given back to the kernel
+}
 
 }  // namespace
 
@@ -81,6 +95,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
 
+  retain_freed_memory();
   try {
     if (*merge) {
       bench::merge_results(merge_dirs, merge_out, std::cout);
