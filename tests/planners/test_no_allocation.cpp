@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "physplan/planners/registry.hpp"
 #include "physplan/planners/rrt.hpp"
 #include "physplan/systems/point_mass.hpp"
 
@@ -42,6 +43,36 @@ TEST(Rrt, StepAllocatesNothingOnceWarmedUp) {
   EXPECT_EQ(g_allocations.load() - before, 0)
       << "over 2000 steps growing the tree from " << nodes << " to " << rrt.tree().size();
 }
+
+// The grid-based planners allocate when the tree reaches a grid cell or coverage cell it has not
+// been in, and when a cell's node list outgrows its capacity: amortised growth, rarer as the tree
+// grows, never per step. The bound (a quarter of an allocation per step after 30k steps) catches
+// a per-step allocation slipping in; bench/README.md ("The speed goals of issue 8") has the rates.
+class GridPlannerAllocations : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GridPlannerAllocations, StepAllocatesOnlyAsItsContainersGrow) {
+  point_mass::Scene scene = point_mass::open_field();
+  scene.goal_radius = 1e-6;  // out of reach: the tree keeps growing
+  point_mass::PointMassSystem system(scene);
+  auto planner = make_planner(GetParam(), system.problem(), {{"seed", "1"}});
+  for (int i = 0; i < 30000; ++i) planner->step();
+  const long before = g_allocations.load();
+  constexpr int kSteps = 4000;
+  for (int i = 0; i < kSteps; ++i) planner->step();
+  const long allocations = g_allocations.load() - before;
+  EXPECT_LT(allocations, kSteps / 4) << GetParam() << ": " << allocations << " allocations in "
+                                     << kSteps << " steps after 30000";
+  RecordProperty("allocations_per_1000_steps", static_cast<int>(allocations * 1000 / kSteps));
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, GridPlannerAllocations,
+                         ::testing::Values("est", "kpiece", "syclop-rrt", "syclop-est"),
+                         [](const ::testing::TestParamInfo<const char*>& param_info) {
+                           std::string name = param_info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace physplan

@@ -163,8 +163,11 @@ void LowLevelEst::node_added(Index node) {
                                static_cast<std::size_t>(decomposition_.cells_per_region()) +
                            static_cast<std::size_t>(where.cell)];
   if (slot == kNoIndex) {
-    slot = static_cast<Index>(cell_nodes_.size());
-    cell_nodes_.emplace_back();
+    slot = cells_in_use_++;
+    if (static_cast<std::size_t>(slot) == cell_nodes_.size())
+      cell_nodes_.emplace_back();
+    else
+      cell_nodes_[static_cast<std::size_t>(slot)].clear();  // a list kept from before a restart
     region_cells_[where.region].push_back(slot);
   }
   cell_nodes_[slot].push_back(node);
@@ -177,7 +180,7 @@ void LowLevelEst::node_added(Index node) {
 
 void LowLevelEst::clear() {
   std::fill(cell_slot_.begin(), cell_slot_.end(), kNoIndex);
-  cell_nodes_.clear();
+  cells_in_use_ = 0;  // the lists keep their capacity: a restart (step 6) allocates nothing
   for (std::vector<Index>& cells : region_cells_) cells.clear();
   std::fill(region_best_.begin(), region_best_.end(), kNoIndex);
 }

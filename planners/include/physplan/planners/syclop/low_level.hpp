@@ -157,6 +157,7 @@ class LowLevelEst final : public LowLevel {
  private:
   std::vector<Index> cell_slot_;                  // per (region, cell): its list, or kNoIndex
   std::vector<std::vector<Index>> cell_nodes_;    // per occupied cell: its nodes
+  Index cells_in_use_ = 0;                        // cell_nodes_[0, this) are in use
   std::vector<std::vector<Index>> region_cells_;  // per region: its occupied cells' lists
   std::vector<Index> region_best_;                // per region: its node nearest the goal
   std::vector<Real> region_best_distance_;
