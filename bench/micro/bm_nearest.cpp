@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Nearest-neighbour query and insertion: LinearNearest (the O(n) reference) against
-// KdTreeNearest (Bentley-Saxe static k-d trees), over tree sizes from 1k to 131k keys, for keys
-// of dimension 2 (the push world's robot x, y) and 4 (the point mass).
+// KdTreeNearest (one bucket k-d tree, rebalanced by partial rebuilding), over tree sizes from 1k to
+// 131k keys, for keys of dimension 2 (the push world's robot x, y) and 4 (the point mass).
 //
 //   NearestQuery/<kind>/d<dim>/n:<n>   one query against n keys (x_rand in RRT's step 2)
+//   NearestQueryOutside/kdtree/d<dim>/n:<n>  the same with the keys in a quarter of the box
+//                                      and the queries in all of it (RRT's usual case)
 //   NearestInsert/<kind>/d<dim>/n:<n>  n insertions into an empty structure (a tree growing
 //                                      from its root); per_insert is the amortised cost of one,
 //                                      allocs the heap allocations per insertion
@@ -32,6 +34,28 @@ template <NearestKind kKind, int kDim>
 void BM_NearestQuery(benchmark::State& state) {
   const std::int64_t n = state.range(0);
   const std::vector<Real> keys = random_keys(n, kDim, 1);
+  const std::vector<Real> queries = random_keys(kQueryCount, kDim, 2);
+  const auto nn = physplan::make_nearest(kKind, kDim);
+  for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+
+  std::int64_t q = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(nn->nearest(key_at(queries, q, kDim)));
+    q = (q + 1) & (kQueryCount - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetComplexityN(n);
+}
+
+// RRT's usual query: the tree covers part of the sampling box (here its keys' positions fill
+// the quarter [0, 5) x [0, 5) of [0, 10) x [0, 10)) and x_rand falls anywhere in the box, so
+// three queries in four lie outside the keys' hull, where pruning is hardest.
+template <NearestKind kKind, int kDim>
+void BM_NearestQueryOutside(benchmark::State& state) {
+  const std::int64_t n = state.range(0);
+  std::vector<Real> keys = random_keys(n, kDim, 1);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (static_cast<int>(i % kDim) < 2) keys[i] *= 0.5;
   const std::vector<Real> queries = random_keys(kQueryCount, kDim, 2);
   const auto nn = physplan::make_nearest(kKind, kDim);
   for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
@@ -95,6 +119,15 @@ BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kLinear, 4)
     ->Complexity(benchmark::oN);
 BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kKdTree, 4)
     ->Name("NearestQuery/kdtree/d4")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oLogN);
+
+BENCHMARK_TEMPLATE(BM_NearestQueryOutside, NearestKind::kKdTree, 2)
+    ->Name("NearestQueryOutside/kdtree/d2")
+    ->Apply(sizes)
+    ->Complexity(benchmark::oLogN);
+BENCHMARK_TEMPLATE(BM_NearestQueryOutside, NearestKind::kKdTree, 4)
+    ->Name("NearestQueryOutside/kdtree/d4")
     ->Apply(sizes)
     ->Complexity(benchmark::oLogN);
 

@@ -20,7 +20,7 @@ Index LinearNearest::nearest(StateView query) const {
   const auto dim = static_cast<std::size_t>(dim_);
   for (std::size_t i = 0; i < ids_.size(); ++i) {
     const Real d2 = squared_distance(query, {keys_.data() + i * dim, dim});
-    if (d2 < best_d2) {
+    if (d2 < best_d2 || (d2 == best_d2 && ids_[i] < best)) {  // ties: the smallest id
       best_d2 = d2;
       best = ids_[i];
     }
@@ -34,67 +34,187 @@ void LinearNearest::clear() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// KdTreeNearest: Bentley & Saxe, "Decomposable searching problems I: static-to-dynamic
-// transformation", J. Algorithms 1980. Keys live in static k-d trees of sizes B, 2B, 4B, ...
-// (B = kBufferSize), like the digits of a binary counter; a full buffer carries into the first
-// empty level, merging every smaller level with it. A query asks every level and the buffer.
+// KdTreeNearest: one k-d tree with bucket leaves, balanced by partial rebuilding (the header
+// explains the design, steps 1 to 4).
+
+namespace {
+// Whether (d2, id) beats the best so far: nearer, or as near with a smaller id.
+bool better(Real d2, Index id, Real best_d2, Index best_id) {
+  return d2 < best_d2 || (d2 == best_d2 && id < best_id);
+}
+}  // namespace
 
 KdTreeNearest::KdTreeNearest(int dimension) : dim_(dimension) {
   check(dimension >= 1 && dimension <= 255,
         "KdTreeNearest: dimension " + std::to_string(dimension) + " is outside 1..255");
-  buffer_keys_.reserve(static_cast<std::size_t>(kBufferSize) * static_cast<std::size_t>(dim_));
-  buffer_ids_.reserve(kBufferSize);
+  path_.reserve(64);  // depth <= log(2^31) / log(1 / kBalance) + 1 < 64
+  reserve_for(64);
+}
+
+// Room for `keys` keys in every pool, so that adding allocates nothing until size() reaches
+// them. A rebuilt leaf holds at least (kLeafSize + 1) / 2 keys and leaves never shrink, so
+// there are at most keys / ((kLeafSize + 1) / 2) + 1 leaves and twice as many nodes.
+void KdTreeNearest::reserve_for(Index keys) {
+  const auto k = static_cast<std::size_t>(keys);
+  const std::size_t leaves = k / ((kLeafSize + 1) / 2) + 1;
+  nodes_.reserve(2 * leaves);
+  boxes_.reserve(2 * leaves * 2 * static_cast<std::size_t>(dim_));
+  free_nodes_.reserve(2 * leaves);
+  free_buckets_.reserve(leaves);
+  bucket_keys_.reserve(leaves * kLeafSize * static_cast<std::size_t>(dim_));
+  bucket_ids_.reserve(leaves * kLeafSize);
+  scratch_keys_.reserve(k * static_cast<std::size_t>(dim_));
+  scratch_ids_.reserve(k);
+  order_.reserve(k);
+}
+
+Index KdTreeNearest::new_node() {
+  if (!free_nodes_.empty()) {
+    const Index node = free_nodes_.back();
+    free_nodes_.pop_back();
+    nodes_[static_cast<std::size_t>(node)] = Node{};
+    return node;
+  }
+  nodes_.emplace_back();
+  boxes_.resize(boxes_.size() + 2 * static_cast<std::size_t>(dim_));
+  return static_cast<Index>(nodes_.size() - 1);
+}
+
+// A node's bounding box starts empty and grows around every key added below it.
+void KdTreeNearest::reset_box(Index node) {
+  Real* box = box_of(node);
+  std::fill(box, box + dim_, std::numeric_limits<Real>::infinity());
+  std::fill(box + dim_, box + 2 * dim_, -std::numeric_limits<Real>::infinity());
+}
+
+void KdTreeNearest::grow_box(Index node, const Real* key) {
+  Real* low = box_of(node);
+  Real* high = low + dim_;
+  for (int a = 0; a < dim_; ++a) {
+    low[a] = std::min(low[a], key[a]);
+    high[a] = std::max(high[a], key[a]);
+  }
+}
+
+Real KdTreeNearest::box_distance2(Index node, const Real* query) const {
+  const Real* low = box_of(node);
+  const Real* high = low + dim_;
+  Real d2 = 0.0;
+  for (int a = 0; a < dim_; ++a) {
+    const Real below = low[a] - query[a], above = query[a] - high[a];
+    const Real gap = std::max(Real{0.0}, std::max(below, above));
+    d2 += gap * gap;
+  }
+  return d2;
+}
+
+Index KdTreeNearest::new_bucket() {
+  if (!free_buckets_.empty()) {
+    const Index bucket = free_buckets_.back();
+    free_buckets_.pop_back();
+    return bucket;
+  }
+  bucket_keys_.resize(bucket_keys_.size() + static_cast<std::size_t>(kLeafSize * dim_));
+  bucket_ids_.resize(bucket_ids_.size() + kLeafSize);
+  return static_cast<Index>(bucket_ids_.size() / kLeafSize - 1);
 }
 
 void KdTreeNearest::add(StateView key, Index id) {
-  buffer_keys_.insert(buffer_keys_.end(), key.begin(), key.end());
-  buffer_ids_.push_back(id);
   ++size_;
-  if (static_cast<int>(buffer_ids_.size()) < kBufferSize) return;
-
-  // Carry: the buffer and levels 0..j-1 (all full) become level j. Every vector keeps its
-  // capacity, and level i always holds the same number of keys, so once each level has been
-  // filled once, adding allocates nothing.
-  std::size_t j = 0;
-  while (j < levels_.size() && !levels_[j].empty()) ++j;
-  if (j == levels_.size()) levels_.emplace_back();
-  merge_keys_.assign(buffer_keys_.begin(), buffer_keys_.end());
-  merge_ids_.assign(buffer_ids_.begin(), buffer_ids_.end());
-  for (std::size_t i = 0; i < j; ++i) {
-    StaticTree& level = levels_[i];
-    merge_keys_.insert(merge_keys_.end(), level.keys.begin(), level.keys.end());
-    merge_ids_.insert(merge_ids_.end(), level.ids.begin(), level.ids.end());
-    level.keys.clear();
-    level.ids.clear();
-    level.split_axis.clear();
+  if (size_ >= 64 && (size_ & (size_ - 1)) == 0) reserve_for(2 * size_);
+  if (root_ == kNoIndex) {
+    root_ = new_node();
+    nodes_[static_cast<std::size_t>(root_)].bucket = new_bucket();
+    reset_box(root_);
   }
-  build(levels_[j]);
-  buffer_keys_.clear();
-  buffer_ids_.clear();
+  // Step 3: the path from the root to the key's leaf.
+  path_.clear();
+  Index node = root_;
+  for (;;) {
+    path_.push_back(node);
+    const Node& n = nodes_[static_cast<std::size_t>(node)];
+    if (n.is_leaf()) break;
+    node = key[n.axis] < n.split ? n.left : n.right;
+  }
+  // Step 4: the highest node whose child on the path would hold more than kBalance of its
+  // keys; failing that, the leaf if its bucket is full. Either is rebuilt with the new key.
+  std::size_t target = path_.size();
+  for (std::size_t i = 0; i + 1 < path_.size() && target == path_.size(); ++i) {
+    const auto parent = static_cast<double>(nodes_[static_cast<std::size_t>(path_[i])].count + 1);
+    const auto child =
+        static_cast<double>(nodes_[static_cast<std::size_t>(path_[i + 1])].count + 1);
+    if (child > kBalance * parent) target = i;
+  }
+  const Index leaf = path_.back();
+  if (target == path_.size() && nodes_[static_cast<std::size_t>(leaf)].count == kLeafSize)
+    target = path_.size() - 1;
+  for (std::size_t i = 0; i < target && i + 1 < path_.size(); ++i) {  // the leaf counts below
+    ++nodes_[static_cast<std::size_t>(path_[i])].count;
+    grow_box(path_[i], key.data());
+  }
+  if (target < path_.size()) {
+    rebuild(path_[target], key, id);
+    return;
+  }
+  grow_box(leaf, key.data());
+  Node& l = nodes_[static_cast<std::size_t>(leaf)];
+  std::copy(key.begin(), key.end(), bucket_key(l.bucket, l.count));
+  bucket_ids_[static_cast<std::size_t>(l.bucket) * kLeafSize + static_cast<std::size_t>(l.count)] =
+      id;
+  ++l.count;
 }
 
-void KdTreeNearest::build(StaticTree& tree) {
-  const auto n = static_cast<int>(merge_ids_.size());
-  const auto dim = static_cast<std::size_t>(dim_);
+void KdTreeNearest::rebuild(Index node, StateView key, Index id) {
+  scratch_keys_.clear();
+  scratch_ids_.clear();
+  gather(node);
+  scratch_keys_.insert(scratch_keys_.end(), key.begin(), key.end());
+  scratch_ids_.push_back(id);
+  const auto n = static_cast<int>(scratch_ids_.size());
   order_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) order_[static_cast<std::size_t>(i)] = i;
-  tree.split_axis.assign(static_cast<std::size_t>(n), 0);
-  build_range(tree, order_, merge_keys_, 0, n);
-  // Lay keys and ids out in the tree's order.
-  tree.keys.resize(merge_keys_.size());
-  tree.ids.resize(merge_ids_.size());
-  for (std::size_t i = 0; i < order_.size(); ++i) {
-    const auto src = static_cast<std::size_t>(order_[i]);
-    std::copy_n(merge_keys_.begin() + static_cast<std::ptrdiff_t>(src * dim), dim,
-                tree.keys.begin() + static_cast<std::ptrdiff_t>(i * dim));
-    tree.ids[i] = merge_ids_[src];
-  }
+  build(node, 0, n);
 }
 
-void KdTreeNearest::build_range(StaticTree& tree, std::vector<Index>& order,
-                                const std::vector<Real>& keys, int lo, int hi) const {
-  if (hi - lo <= kLeafSize) return;
+void KdTreeNearest::gather(Index node) {
+  Node& n = nodes_[static_cast<std::size_t>(node)];
+  if (n.is_leaf()) {
+    scratch_keys_.insert(scratch_keys_.end(), bucket_key(n.bucket, 0),
+                         bucket_key(n.bucket, n.count));
+    const auto first = bucket_ids_.begin() + static_cast<std::ptrdiff_t>(n.bucket) * kLeafSize;
+    scratch_ids_.insert(scratch_ids_.end(), first, first + n.count);
+    free_buckets_.push_back(n.bucket);
+    return;
+  }
+  const Index left = n.left, right = n.right;
+  gather(left);
+  gather(right);
+  free_nodes_.push_back(left);
+  free_nodes_.push_back(right);
+}
+
+// Makes `node` the root of a balanced subtree over the scratch keys order_[lo, hi).
+void KdTreeNearest::build(Index node, int lo, int hi) {
   const auto dim = static_cast<std::size_t>(dim_);
+  const auto key_of = [&](int i) {
+    return scratch_keys_.data() +
+           static_cast<std::size_t>(order_[static_cast<std::size_t>(i)]) * dim;
+  };
+  if (hi - lo <= kLeafSize) {  // a leaf: copy its keys into a bucket
+    const Index bucket = new_bucket();
+    for (int i = lo; i < hi; ++i) {
+      std::copy_n(key_of(i), dim, bucket_key(bucket, i - lo));
+      bucket_ids_[static_cast<std::size_t>(bucket) * kLeafSize + static_cast<std::size_t>(i - lo)] =
+          scratch_ids_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
+    }
+    Node& n = nodes_[static_cast<std::size_t>(node)];
+    n = Node{};
+    n.count = hi - lo;
+    n.bucket = bucket;
+    reset_box(node);
+    for (int i = lo; i < hi; ++i) grow_box(node, key_of(i));
+    return;
+  }
   // Split on the axis of widest spread, at the median.
   int axis = 0;
   Real widest = -1.0;
@@ -102,10 +222,8 @@ void KdTreeNearest::build_range(StaticTree& tree, std::vector<Index>& order,
     Real low = std::numeric_limits<Real>::infinity();
     Real high = -low;
     for (int i = lo; i < hi; ++i) {
-      const Real v = keys[static_cast<std::size_t>(order[static_cast<std::size_t>(i)]) * dim +
-                          static_cast<std::size_t>(a)];
-      low = std::min(low, v);
-      high = std::max(high, v);
+      low = std::min(low, key_of(i)[a]);
+      high = std::max(high, key_of(i)[a]);
     }
     if (high - low > widest) {
       widest = high - low;
@@ -114,77 +232,79 @@ void KdTreeNearest::build_range(StaticTree& tree, std::vector<Index>& order,
   }
   const int mid = (lo + hi) / 2;
   std::nth_element(
-      order.begin() + lo, order.begin() + mid, order.begin() + hi, [&](Index a, Index b) {
-        return keys[static_cast<std::size_t>(a) * dim + static_cast<std::size_t>(axis)] <
-               keys[static_cast<std::size_t>(b) * dim + static_cast<std::size_t>(axis)];
+      order_.begin() + lo, order_.begin() + mid, order_.begin() + hi, [&](Index a, Index b) {
+        return scratch_keys_[static_cast<std::size_t>(a) * dim + static_cast<std::size_t>(axis)] <
+               scratch_keys_[static_cast<std::size_t>(b) * dim + static_cast<std::size_t>(axis)];
       });
-  tree.split_axis[static_cast<std::size_t>(mid)] = static_cast<std::uint8_t>(axis);
-  build_range(tree, order, keys, lo, mid);
-  build_range(tree, order, keys, mid + 1, hi);
+  // order_[lo, mid) are at most the split value, order_[mid, hi) at least.
+  const Index left = new_node(), right = new_node();
+  Node& n = nodes_[static_cast<std::size_t>(node)];
+  n = Node{};
+  n.count = hi - lo;
+  n.left = left;
+  n.right = right;
+  n.split = key_of(mid)[axis];
+  n.axis = static_cast<std::uint8_t>(axis);
+  build(left, lo, mid);
+  build(right, mid, hi);
+  // The box of the two children's boxes.
+  const Real* l = box_of(left);
+  const Real* r = box_of(right);
+  Real* box = box_of(node);
+  for (int a = 0; a < 2 * dim_; ++a)
+    box[a] = a < dim_ ? std::min(l[a], r[a]) : std::max(l[a], r[a]);
 }
 
-void KdTreeNearest::search(const StaticTree& tree, const Real* query, int lo, int hi, Real& best_d2,
-                           Index& best_id) const {
+void KdTreeNearest::search(Index node, const Real* query, Real& best_d2, Index& best_id) const {
+  const Node& n = nodes_[static_cast<std::size_t>(node)];
   const auto dim = static_cast<std::size_t>(dim_);
-  const StateView q{query, dim};
-  if (hi - lo <= kLeafSize) {
-    for (int i = lo; i < hi; ++i) {
-      const Real d2 =
-          squared_distance(q, {tree.keys.data() + static_cast<std::size_t>(i) * dim, dim});
-      if (d2 < best_d2) {
+  if (n.is_leaf()) {
+    const std::size_t first = static_cast<std::size_t>(n.bucket) * kLeafSize;
+    for (std::size_t i = first; i < first + static_cast<std::size_t>(n.count); ++i) {
+      const Real d2 = squared_distance({query, dim}, {bucket_keys_.data() + i * dim, dim});
+      if (better(d2, bucket_ids_[i], best_d2, best_id)) {
         best_d2 = d2;
-        best_id = tree.ids[static_cast<std::size_t>(i)];
+        best_id = bucket_ids_[i];
       }
     }
     return;
   }
-  const int mid = (lo + hi) / 2;
-  const Real* split = tree.keys.data() + static_cast<std::size_t>(mid) * dim;
-  const Real d2 = squared_distance(q, {split, dim});
-  if (d2 < best_d2) {
-    best_d2 = d2;
-    best_id = tree.ids[static_cast<std::size_t>(mid)];
-  }
-  const int axis = tree.split_axis[static_cast<std::size_t>(mid)];
-  const Real diff = query[axis] - split[axis];
-  // Search the query's side first; the other side only if the splitting plane is nearer than
-  // the best found so far.
-  if (diff < 0.0) {
-    search(tree, query, lo, mid, best_d2, best_id);
-    if (diff * diff < best_d2) search(tree, query, mid + 1, hi, best_d2, best_id);
-  } else {
-    search(tree, query, mid + 1, hi, best_d2, best_id);
-    if (diff * diff < best_d2) search(tree, query, lo, mid, best_d2, best_id);
-  }
+  // Step 2: the query's side first; the other side only if its keys' bounding box is no farther
+  // than the best found so far ("no farther": a key as near with a smaller id may lie there).
+  // The box is tighter than the splitting plane: a query far outside the tree (RRT samples the
+  // whole box, the tree may cover a corner of it) would otherwise visit most of the tree.
+  const Real diff = query[n.axis] - n.split;
+  const Index near = diff < 0.0 ? n.left : n.right;
+  const Index far = diff < 0.0 ? n.right : n.left;
+  search(near, query, best_d2, best_id);
+  if (diff * diff <= best_d2 && box_distance2(far, query) <= best_d2)
+    search(far, query, best_d2, best_id);
 }
 
 Index KdTreeNearest::nearest(StateView query) const {
   Index best_id = kNoIndex;
   Real best_d2 = std::numeric_limits<Real>::infinity();
-  const auto dim = static_cast<std::size_t>(dim_);
-  for (std::size_t i = 0; i < buffer_ids_.size(); ++i) {
-    const Real d2 = squared_distance(query, {buffer_keys_.data() + i * dim, dim});
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best_id = buffer_ids_[i];
-    }
-  }
-  for (const StaticTree& tree : levels_) {
-    if (tree.empty()) continue;
-    search(tree, query.data(), 0, static_cast<int>(tree.ids.size()), best_d2, best_id);
-  }
+  if (root_ != kNoIndex) search(root_, query.data(), best_d2, best_id);
   return best_id;
 }
 
-void KdTreeNearest::clear() {
-  buffer_keys_.clear();
-  buffer_ids_.clear();
-  for (StaticTree& level : levels_) {  // keep the capacity for the next growth
-    level.keys.clear();
-    level.ids.clear();
-    level.split_axis.clear();
-  }
+void KdTreeNearest::clear() {  // the pools keep their capacity for the next growth
+  nodes_.clear();
+  boxes_.clear();
+  bucket_keys_.clear();
+  bucket_ids_.clear();
+  free_nodes_.clear();
+  free_buckets_.clear();
+  root_ = kNoIndex;
   size_ = 0;
+}
+
+int KdTreeNearest::depth() const { return root_ == kNoIndex ? 0 : depth_below(root_); }
+
+int KdTreeNearest::depth_below(Index node) const {
+  const Node& n = nodes_[static_cast<std::size_t>(node)];
+  if (n.is_leaf()) return 0;
+  return 1 + std::max(depth_below(n.left), depth_below(n.right));
 }
 
 std::unique_ptr<NearestNeighbors> make_nearest(NearestKind kind, int dimension) {

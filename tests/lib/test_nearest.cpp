@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <tuple>
 #include <vector>
 
 #include "physplan/nearest.hpp"
@@ -15,8 +17,8 @@ std::vector<Real> random_key(Rng& rng, int dim) {
   return key;
 }
 
-// The k-d tree must answer exactly what the linear scan answers (same distance; ids may differ
-// only on exact ties), at every size, whatever the dimension and the insertion order.
+// The k-d tree must answer exactly what the linear scan answers, the same id (both break ties
+// by the smallest id), at every size, whatever the dimension and the insertion order.
 class NearestAgreement : public ::testing::TestWithParam<int> {};
 
 TEST_P(NearestAgreement, KdTreeAgreesWithLinearScan) {
@@ -24,17 +26,14 @@ TEST_P(NearestAgreement, KdTreeAgreesWithLinearScan) {
   Rng rng(static_cast<std::uint64_t>(dim));
   LinearNearest linear(dim);
   KdTreeNearest kdtree(dim);
-  std::vector<std::vector<Real>> keys;
   for (Index id = 0; id < 3000; ++id) {
-    keys.push_back(random_key(rng, dim));
-    linear.add(keys.back(), id);
-    kdtree.add(keys.back(), id);
+    const std::vector<Real> key = random_key(rng, dim);
+    linear.add(key, id);
+    kdtree.add(key, id);
     if (id % 97 == 0 || id < 70) {
       for (int q = 0; q < 20; ++q) {
         const std::vector<Real> query = random_key(rng, dim);
-        const Index a = linear.nearest(query), b = kdtree.nearest(query);
-        ASSERT_EQ(squared_distance(query, keys[static_cast<std::size_t>(a)]),
-                  squared_distance(query, keys[static_cast<std::size_t>(b)]))
+        ASSERT_EQ(linear.nearest(query), kdtree.nearest(query))
             << "size " << id + 1 << ", dimension " << dim;
       }
     }
@@ -43,9 +42,61 @@ TEST_P(NearestAgreement, KdTreeAgreesWithLinearScan) {
 }
 INSTANTIATE_TEST_SUITE_P(Dimensions, NearestAgreement, ::testing::Values(1, 2, 4, 7));
 
-TEST(KdTreeNearest, StaysExactForPointsAddedAlongALine) {
+// Insertion orders a growing tree may produce, from harmless to adversarial.
+enum class Order { kRandom, kSorted, kOutwards, kLattice };
+
+std::vector<Real> ordered_key(Order order, Rng& rng, Index i, int dim) {
+  std::vector<Real> key = random_key(rng, dim);
+  switch (order) {
+    case Order::kRandom: break;
+    case Order::kSorted: key[0] = 0.01 * i; break;  // sorted on the first axis
+    case Order::kOutwards: {                        // a spiral growing from the origin
+      const Real r = 0.01 * i, angle = 0.1 * i;
+      key[0] = r * std::cos(angle);
+      if (dim > 1) key[1] = r * std::sin(angle);
+      break;
+    }
+    case Order::kLattice:  // many exact ties and duplicate keys
+      for (Real& v : key) v = std::floor(v / 25.0);
+      break;
+  }
+  return key;
+}
+
+// Every query agrees with the scan, and the tree stays within its depth bound, for every order.
+class KdTreeOrders : public ::testing::TestWithParam<std::tuple<Order, int>> {};
+
+TEST_P(KdTreeOrders, StaysExactAndBalanced) {
+  const auto [order, dim] = GetParam();
+  Rng rng(7);
+  LinearNearest linear(dim);
+  KdTreeNearest kdtree(dim);
+  for (Index id = 0; id < 6000; ++id) {
+    const std::vector<Real> key = ordered_key(order, rng, id, dim);
+    linear.add(key, id);
+    kdtree.add(key, id);
+    if (id % 251 == 0) {
+      for (int q = 0; q < 20; ++q) {
+        std::vector<Real> query =
+            ordered_key(order, rng, static_cast<Index>(rng.uniform_int(0, id)), dim);
+        if (q % 2 == 1) query = random_key(rng, dim);
+        ASSERT_EQ(linear.nearest(query), kdtree.nearest(query)) << "size " << id + 1;
+      }
+      // Each node's children hold at most kBalance of its keys, and a leaf at least one.
+      const double n = id + 1;
+      const int bound = 1 + static_cast<int>(std::log(n) / std::log(1.0 / KdTreeNearest::kBalance));
+      ASSERT_LE(kdtree.depth(), bound) << "size " << id + 1;
+    }
+  }
+}
+INSTANTIATE_TEST_SUITE_P(OrdersAndDimensions, KdTreeOrders,
+                         ::testing::Combine(::testing::Values(Order::kRandom, Order::kSorted,
+                                                              Order::kOutwards, Order::kLattice),
+                                            ::testing::Values(2, 4)));
+
+TEST(KdTreeNearest, StaysExactAndShallowForPointsAddedAlongALine) {
   // A tree grown outwards from a start adds points in order: the worst case for a naive
-  // incremental k-d tree. The logarithmic method keeps every level balanced.
+  // incremental k-d tree (depth n / kLeafSize). Partial rebuilding keeps it logarithmic.
   KdTreeNearest kdtree(2);
   LinearNearest linear(2);
   for (Index i = 0; i < 5000; ++i) {
@@ -55,6 +106,15 @@ TEST(KdTreeNearest, StaysExactForPointsAddedAlongALine) {
   }
   const std::vector<Real> query{12.344, 3.0};
   EXPECT_EQ(kdtree.nearest(query), linear.nearest(query));
+  EXPECT_LE(kdtree.depth(), 25);  // log(5000) / log(1 / 0.7) + 1 = 24.9
+}
+
+TEST(KdTreeNearest, DuplicateKeysGiveTheSmallestId) {
+  KdTreeNearest kdtree(2);
+  const std::vector<Real> key{1.0, 2.0};
+  for (Index i = 0; i < 1000; ++i) kdtree.add(key, 1000 - i);
+  EXPECT_EQ(kdtree.nearest(key), 1);
+  EXPECT_LE(kdtree.depth(), 20);
 }
 
 TEST(Nearest, EmptyGivesNoIndexAndClearEmpties) {
