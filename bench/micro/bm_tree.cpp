@@ -105,8 +105,8 @@ void BM_TreePathTo(benchmark::State& state) {
 }
 
 // Heap bytes per node of a tree of n nodes and of the k-d tree over its keys, grown without
-// reserve() as Rrt grows them, against the declared sizes (Tree::bytes_per_node, and for the
-// k-d tree: the key, its id and its split-axis byte).
+// reserve() as Rrt grows them, against the sizes in use (Tree::bytes_per_node, and for the
+// k-d tree KdTreeNearest::bytes_in_use: its buckets' keys and ids, its nodes and their boxes).
 template <int kStateDim, int kKeyDim>
 void BM_TreeMemory(benchmark::State& state) {
   const std::int64_t n = state.range(0);
@@ -115,7 +115,7 @@ void BM_TreeMemory(benchmark::State& state) {
   const std::vector<Real> controls = random_keys(kPoolSize, kControlDim, 2);
   const std::vector<Index> parents = random_parents(n);
 
-  double tree_heap = 0.0, kd_heap = 0.0, declared = 0.0;
+  double tree_heap = 0.0, kd_heap = 0.0, declared = 0.0, kd_declared = 0.0;
   for (auto _ : state) {
     const auto h0 = heap_counts();
     Tree tree(kStateDim, kControlDim);
@@ -133,13 +133,13 @@ void BM_TreeMemory(benchmark::State& state) {
     tree_heap = static_cast<double>(h1.live_bytes - h0.live_bytes) / static_cast<double>(n);
     kd_heap = static_cast<double>(h2.live_bytes - h1.live_bytes) / static_cast<double>(n);
     declared = static_cast<double>(tree.bytes_per_node());
+    kd_declared = static_cast<double>(nn.bytes_in_use()) / static_cast<double>(n);
   }
   const double state_bytes = sizeof(Real) * kStateDim;
-  const double kd_declared = sizeof(Real) * kKeyDim + sizeof(Index) + 1;
   state.counters["state_B"] = state_bytes;
   state.counters["tree_B"] = declared;        // Tree::bytes_per_node()
   state.counters["tree_heap_B"] = tree_heap;  // measured, vector slack included
-  state.counters["kd_B"] = kd_declared;       // key copy + id + split axis
+  state.counters["kd_B"] = kd_declared;       // KdTreeNearest::bytes_in_use() / n
   state.counters["kd_heap_B"] = kd_heap;      // measured
   state.counters["over_state_B"] = tree_heap + kd_heap - state_bytes;  // goal: <= 64
 }

@@ -60,18 +60,20 @@ def main(paths):
           f"malloc: {context.get('malloc', '?')}; medians of {'/'.join(map(str, runs))} runs -->\n")
 
     print("| nearest neighbours | n | query, linear | query, k-d tree | speed-up | "
-          "insert, linear | insert, k-d tree |")
-    print("|---|---|---|---|---|---|---|")
+          "query outside the keys' hull, k-d tree | insert, linear | insert, k-d tree |")
+    print("|---|---|---|---|---|---|---|---|")
     for dim in (2, 4):
         for n in (10000, 100000):
             q_lin = get(f"NearestQuery/linear/d{dim}/n:{n}")
             q_kd = get(f"NearestQuery/kdtree/d{dim}/n:{n}")
             i_lin = get(f"NearestInsert/linear/d{dim}/n:{n}")
             i_kd = get(f"NearestInsert/kdtree/d{dim}/n:{n}")
+            q_out = get(f"NearestQueryOutside/kdtree/d{dim}/n:{n}")
             if not (q_lin and q_kd and i_lin and i_kd):
                 continue
             print(f"| dim {dim} | {n // 1000}k | {fmt_ns(ns(q_lin))} | {fmt_ns(ns(q_kd))} | "
-                  f"{ns(q_lin) / ns(q_kd):.0f} x | {fmt_ns(ns(i_lin, 'per_insert'))} | "
+                  f"{ns(q_lin) / ns(q_kd):.0f} x | {fmt_ns(ns(q_out)) if q_out else ''} | "
+                  f"{fmt_ns(ns(i_lin, 'per_insert'))} | "
                   f"{fmt_ns(ns(i_kd, 'per_insert'))} ({i_kd.get('allocs', float('nan')):.2f} allocs) |")
 
     print("\n| point mass | open_field | narrow_passage |")
@@ -104,7 +106,7 @@ def main(paths):
                       f"{e['outside_prop']:.0%} | {e['allocs']:.2f} |")
 
     print("\n| memory per node, grown without reserve (as Rrt grows) | state | Tree::bytes_per_node | "
-          "tree, heap | k-d key copy | k-d tree, heap | heap above the state |")
+          "tree, heap | k-d tree, in use | k-d tree, heap | heap above the state |")
     print("|---|---|---|---|---|---|---|")
     for label, dim in (("point mass (state 4, key 4)", 4), ("push world (state 70, key 2)", 70)):
         for n in (10000, 100000):

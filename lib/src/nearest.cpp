@@ -51,9 +51,11 @@ KdTreeNearest::KdTreeNearest(int dimension) : dim_(dimension) {
   reserve_for(64);
 }
 
-// Room for `keys` keys in every pool, so that adding allocates nothing until size() reaches
-// them. A rebuilt leaf holds at least (kLeafSize + 1) / 2 keys and leaves never shrink, so
-// there are at most keys / ((kLeafSize + 1) / 2) + 1 leaves and twice as many nodes.
+// Room for `keys` keys in the node and bucket pools, so that adding allocates nothing until
+// size() reaches them. A rebuilt leaf holds at least (kLeafSize + 1) / 2 keys and leaves never
+// shrink, so there are at most keys / ((kLeafSize + 1) / 2) + 1 leaves and twice as many nodes.
+// The scratch space of a rebuild is not reserved: it grows to the largest rebuild so far (a
+// rebuild of the root, rarely), which saves a third of the heap (bench/README.md, TreeMemory).
 void KdTreeNearest::reserve_for(Index keys) {
   const auto k = static_cast<std::size_t>(keys);
   const std::size_t leaves = k / ((kLeafSize + 1) / 2) + 1;
@@ -63,9 +65,6 @@ void KdTreeNearest::reserve_for(Index keys) {
   free_buckets_.reserve(leaves);
   bucket_keys_.reserve(leaves * kLeafSize * static_cast<std::size_t>(dim_));
   bucket_ids_.reserve(leaves * kLeafSize);
-  scratch_keys_.reserve(k * static_cast<std::size_t>(dim_));
-  scratch_ids_.reserve(k);
-  order_.reserve(k);
 }
 
 Index KdTreeNearest::new_node() {
@@ -297,6 +296,11 @@ void KdTreeNearest::clear() {  // the pools keep their capacity for the next gro
   free_buckets_.clear();
   root_ = kNoIndex;
   size_ = 0;
+}
+
+std::size_t KdTreeNearest::bytes_in_use() const {
+  return nodes_.size() * sizeof(Node) + boxes_.size() * sizeof(Real) +
+         bucket_keys_.size() * sizeof(Real) + bucket_ids_.size() * sizeof(Index);
 }
 
 int KdTreeNearest::depth() const { return root_ == kNoIndex ? 0 : depth_below(root_); }

@@ -31,9 +31,8 @@ TEST(Rrt, StepAllocatesNothingOnceWarmedUp) {
   scene.goal_radius = 1e-6;  // out of reach: the tree keeps growing
   point_mass::PointMassSystem system(scene);
   Rrt rrt(system.problem(), {.seed = 1});
-  // Warm up until the k-d tree has filled each of its levels once (level i first fills at
-  // 32 * 2^i keys; 8192 keys fill level 8), then time steps that stay below 16384 keys, where
-  // level 9 would appear for the first time.
+  // Warm up past 8192 nodes, where the k-d tree sizes its pools for 16384 keys, then time steps
+  // that stay below 16384 nodes, where it would size them again (and below the Tree's reserve).
   for (int i = 0; i < 14000; ++i) rrt.step();
   const Index nodes = rrt.tree().size();
   ASSERT_GT(nodes, 8192);
@@ -60,8 +59,8 @@ TEST_P(GridPlannerAllocations, StepAllocatesOnlyAsItsContainersGrow) {
   constexpr int kSteps = 4000;
   for (int i = 0; i < kSteps; ++i) planner->step();
   const long allocations = g_allocations.load() - before;
-  EXPECT_LT(allocations, kSteps / 4) << GetParam() << ": " << allocations << " allocations in "
-                                     << kSteps << " steps after 30000";
+  EXPECT_LT(allocations, kSteps / 4)
+      << GetParam() << ": " << allocations << " allocations in " << kSteps << " steps after 30000";
   RecordProperty("allocations_per_1000_steps", static_cast<int>(allocations * 1000 / kSteps));
 }
 

@@ -8,6 +8,7 @@
 // Both break ties the same way: the smallest id among the nearest keys.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string_view>
@@ -69,7 +70,10 @@ class LinearNearest final : public NearestNeighbors {
 //      incremental k-d tree).
 // Deviations: ties go to the smallest id (as LinearNearest), so answers do not depend on the
 // tree's shape. Nodes and buckets live in flat pools with free lists, and the pools are sized
-// for 2n keys whenever n reaches a power of two, so adding allocates only then.
+// for 2n keys whenever n reaches a power of two, so adding allocates only then (and when a
+// rebuild is larger than any before it). Memory: about 50 B a key of dimension 2 and 83 B of
+// dimension 4 in use (the key and id in a bucket that is 5 to 8 full, two nodes and their boxes
+// per bucket), up to twice that reserved.
 class KdTreeNearest final : public NearestNeighbors {
  public:
   explicit KdTreeNearest(int dimension);
@@ -81,6 +85,8 @@ class KdTreeNearest final : public NearestNeighbors {
   int dimension() const override { return dim_; }
   // Edges from the root to the deepest leaf (0: empty or a single leaf), for the balance tests.
   int depth() const;
+  // Bytes the keys, ids, nodes and boxes occupy (sizes, not the pools' spare capacity).
+  std::size_t bytes_in_use() const;
 
   static constexpr int kLeafSize = 8;  // a bucket's capacity: below this a scan beats descending
   static constexpr double kBalance =
