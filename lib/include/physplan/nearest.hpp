@@ -71,9 +71,9 @@ class LinearNearest final : public NearestNeighbors {
 // Deviations: ties go to the smallest id (as LinearNearest), so answers do not depend on the
 // tree's shape. Nodes and buckets live in flat pools with free lists, and the pools are sized
 // for 2n keys whenever n reaches a power of two, so adding allocates only then (and when a
-// rebuild is larger than any before it). Memory: about 50 B a key of dimension 2 and 83 B of
-// dimension 4 in use (the key and id in a bucket that is 5 to 8 full, two nodes and their boxes
-// per bucket), up to twice that reserved.
+// rebuild is larger than any before it). Memory: about 40 B a key of dimension 2 and 67 B of
+// dimension 4 in use (the key and id in a bucket that is 8 to 16 full, two nodes and their
+// boxes per bucket), up to twice that reserved.
 class KdTreeNearest final : public NearestNeighbors {
  public:
   explicit KdTreeNearest(int dimension);
@@ -88,9 +88,11 @@ class KdTreeNearest final : public NearestNeighbors {
   // Bytes the keys, ids, nodes and boxes occupy (sizes, not the pools' spare capacity).
   std::size_t bytes_in_use() const;
 
-  static constexpr int kLeafSize = 8;  // a bucket's capacity: below this a scan beats descending
-  static constexpr double kBalance =
-      0.7;  // a child may hold at most this share of its parent's keys
+  // A bucket's capacity: below this a scan beats descending (16 measured faster than 8 for
+  // queries, insertions and memory alike on this tree, bench/README.md; tutorial 12 tries 32).
+  static constexpr int kLeafSize = 16;
+  // A child may hold at most this share of its parent's keys before the parent is rebuilt.
+  static constexpr double kBalance = 0.7;
 
  private:
   struct Node {
