@@ -82,8 +82,9 @@ Index KdTreeNearest::new_node() {
 // A node's bounding box starts empty and grows around every key added below it.
 void KdTreeNearest::reset_box(Index node) {
   Real* box = box_of(node);
-  std::fill(box, box + dim_, std::numeric_limits<Real>::infinity());
-  std::fill(box + dim_, box + 2 * dim_, -std::numeric_limits<Real>::infinity());
+  Real* high = box + dim_;
+  std::fill(box, high, std::numeric_limits<Real>::infinity());
+  std::fill(high, high + dim_, -std::numeric_limits<Real>::infinity());
 }
 
 void KdTreeNearest::grow_box(Index node, const Real* key) {

@@ -88,6 +88,7 @@ UTest mann_whitney_u(const std::vector<Real>& a, const std::vector<Real>& b) {
   if (n1 == 0 || n2 == 0) return t;
   // Rank the pooled sample, averaging the ranks of ties.
   std::vector<std::pair<Real, int>> pooled;  // value, sample (0 = a, 1 = b)
+  pooled.reserve(a.size() + b.size());
   for (Real v : a) pooled.emplace_back(v, 0);
   for (Real v : b) pooled.emplace_back(v, 1);
   std::sort(pooled.begin(), pooled.end());

@@ -170,7 +170,7 @@ World::~World() {
 std::vector<Real> World::initial_state() {
   std::vector<Real> x(static_cast<std::size_t>(state_dimension()), 0.0);
   auto put = [&](int slot, double px, double py, double pz, double yaw_deg) {
-    Real* s = x.data() + kBodyStateSize * slot;
+    Real* s = x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot;
     s[kPos] = px;
     s[kPos + 1] = py;
     s[kPos + 2] = pz;
@@ -194,6 +194,8 @@ void World::set_canonical_quaternion(dBodyID body, const dReal* q) {
   for (int round = 0; round < kMaxCanonicalRounds; ++round) {
     dBodySetQuaternion(body, wanted);  // normalises
     const dReal* got = dBodyGetQuaternion(body);
+    // The bits, not the values: a fixed point of ODE's normalisation, bit for bit (-0.0 != 0.0).
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     if (std::memcmp(got, wanted, sizeof(dQuaternion)) == 0) return;
     std::memcpy(wanted, got, sizeof(dQuaternion));
   }
@@ -222,7 +224,7 @@ void World::write_state(StateView x) {
 
 void World::read_state(MutableStateView x) const {
   for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
-    Real* s = x.data() + kBodyStateSize * slot;
+    Real* s = x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot;
     const dBodyID b = bodies_[slot];
     std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
     std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));

@@ -6,7 +6,7 @@
 namespace physplan {
 
 EstDensity::EstDensity(std::vector<Real> cell_sizes) : grid_(std::move(cell_sizes)) {
-  around_.reserve(2 * kMaxGridDimension);
+  around_.reserve(2 * static_cast<std::size_t>(kMaxGridDimension));
 }
 
 Index EstDensity::add(Index milestone, StateView projected) {

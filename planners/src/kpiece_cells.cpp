@@ -12,7 +12,7 @@ constexpr Real kGoalDistanceOffset = 1e-3;
 }  // namespace
 
 KpieceCells::KpieceCells(std::vector<Real> cell_sizes) : grid_(std::move(cell_sizes)) {
-  around_.reserve(2 * kMaxGridDimension);
+  around_.reserve(2 * static_cast<std::size_t>(kMaxGridDimension));
 }
 
 Index KpieceCells::find_or_add(const CellCoord& coord, std::int64_t iteration, Real goal_distance) {
