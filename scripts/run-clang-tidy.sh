@@ -43,10 +43,13 @@ escaped_root="$(printf '%s' "$root" | sed 's/[][\.*^$+?(){}|]/\\&/g')"
 header_filter="^${escaped_root}/($(IFS='|'; echo "${folders[*]}"))/"
 
 echo "run-clang-tidy: ${#files[@]} files, 2 at a time"
+# --extra-arg: the compile commands hold g++-only flags (-Wno-restrict) that clang does not know,
+# an error under -Werror (CI=true).
 status=0
 printf '%s\0' "${files[@]}" |
   xargs -0 -n 1 -P 2 "$clang_tidy" -p "$build_dir" --quiet \
-        "--header-filter=$header_filter" "--warnings-as-errors=*" 2>&1 |
+        "--header-filter=$header_filter" "--warnings-as-errors=*" \
+        --extra-arg=-Wno-unknown-warning-option 2>&1 |
   { grep -vE '^[0-9]+ (warnings?|errors?)( and [0-9]+ errors?)? generated\.$' || true; } ||
   status=$?
 if [[ $status -ne 0 ]]; then
