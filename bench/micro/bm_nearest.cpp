@@ -30,10 +30,10 @@ using physplan::bench::random_keys;
 
 constexpr std::int64_t kQueryCount = 4096;  // distinct queries, cycled (a power of two)
 
+// One nearest() a timed iteration, against the n keys of `keys`, the queries cycled.
 template <NearestKind kKind, int kDim>
-void BM_NearestQuery(benchmark::State& state) {
+void time_queries(benchmark::State& state, const std::vector<Real>& keys) {
   const std::int64_t n = state.range(0);
-  const std::vector<Real> keys = random_keys(n, kDim, 1);
   const std::vector<Real> queries = random_keys(kQueryCount, kDim, 2);
   const auto nn = physplan::make_nearest(kKind, kDim);
   for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
@@ -47,26 +47,20 @@ void BM_NearestQuery(benchmark::State& state) {
   state.SetComplexityN(n);
 }
 
+template <NearestKind kKind, int kDim>
+void BM_NearestQuery(benchmark::State& state) {
+  time_queries<kKind, kDim>(state, random_keys(state.range(0), kDim, 1));
+}
+
 // RRT's usual query: the tree covers part of the sampling box (here its keys' positions fill
 // the quarter [0, 5) x [0, 5) of [0, 10) x [0, 10)) and x_rand falls anywhere in the box, so
 // three queries in four lie outside the keys' hull, where pruning is hardest.
 template <NearestKind kKind, int kDim>
 void BM_NearestQueryOutside(benchmark::State& state) {
-  const std::int64_t n = state.range(0);
-  std::vector<Real> keys = random_keys(n, kDim, 1);
+  std::vector<Real> keys = random_keys(state.range(0), kDim, 1);
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (static_cast<int>(i % kDim) < 2) keys[i] *= 0.5;
-  const std::vector<Real> queries = random_keys(kQueryCount, kDim, 2);
-  const auto nn = physplan::make_nearest(kKind, kDim);
-  for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
-
-  std::int64_t q = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(nn->nearest(key_at(queries, q, kDim)));
-    q = (q + 1) & (kQueryCount - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.SetComplexityN(n);
+  time_queries<kKind, kDim>(state, keys);
 }
 
 template <NearestKind kKind, int kDim>

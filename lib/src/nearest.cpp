@@ -6,6 +6,14 @@
 
 namespace physplan {
 
+namespace {
+// Both structures break ties by the smallest id, so their answers are comparable id for id.
+// Whether (d2, id) beats the best so far: nearer, or as near with a smaller id.
+bool better(Real d2, Index id, Real best_d2, Index best_id) {
+  return d2 < best_d2 || (d2 == best_d2 && id < best_id);
+}
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 // LinearNearest: the reference. Every other structure must agree with it (tests check).
 
@@ -20,7 +28,7 @@ Index LinearNearest::nearest(StateView query) const {
   const auto dim = static_cast<std::size_t>(dim_);
   for (std::size_t i = 0; i < ids_.size(); ++i) {
     const Real d2 = squared_distance(query, {keys_.data() + i * dim, dim});
-    if (d2 < best_d2 || (d2 == best_d2 && ids_[i] < best)) {  // ties: the smallest id
+    if (better(d2, ids_[i], best_d2, best)) {
       best_d2 = d2;
       best = ids_[i];
     }
@@ -36,13 +44,6 @@ void LinearNearest::clear() {
 // ---------------------------------------------------------------------------------------------
 // KdTreeNearest: one k-d tree with bucket leaves, balanced by partial rebuilding (the header
 // explains the design, steps 1 to 4).
-
-namespace {
-// Whether (d2, id) beats the best so far: nearer, or as near with a smaller id.
-bool better(Real d2, Index id, Real best_d2, Index best_id) {
-  return d2 < best_d2 || (d2 == best_d2 && id < best_id);
-}
-}  // namespace
 
 KdTreeNearest::KdTreeNearest(int dimension) : dim_(dimension) {
   check(dimension >= 1 && dimension <= 255,
@@ -71,8 +72,7 @@ Index KdTreeNearest::new_node() {
   if (!free_nodes_.empty()) {
     const Index node = free_nodes_.back();
     free_nodes_.pop_back();
-    nodes_[static_cast<std::size_t>(node)] = Node{};
-    return node;
+    return node;  // a freed node is reused only by build(), which sets all of it
   }
   nodes_.emplace_back();
   boxes_.resize(boxes_.size() + 2 * static_cast<std::size_t>(dim_));
@@ -159,8 +159,7 @@ void KdTreeNearest::add(StateView key, Index id) {
   grow_box(leaf, key.data());
   Node& l = nodes_[static_cast<std::size_t>(leaf)];
   std::copy(key.begin(), key.end(), bucket_key(l.bucket, l.count));
-  bucket_ids_[static_cast<std::size_t>(l.bucket) * kLeafSize + static_cast<std::size_t>(l.count)] =
-      id;
+  bucket_ids_[slot_index(l.bucket, l.count)] = id;
   ++l.count;
 }
 
@@ -181,7 +180,7 @@ void KdTreeNearest::gather(Index node) {
   if (n.is_leaf()) {
     scratch_keys_.insert(scratch_keys_.end(), bucket_key(n.bucket, 0),
                          bucket_key(n.bucket, n.count));
-    const auto first = bucket_ids_.begin() + static_cast<std::ptrdiff_t>(n.bucket) * kLeafSize;
+    const auto first = bucket_ids_.begin() + static_cast<std::ptrdiff_t>(slot_index(n.bucket, 0));
     scratch_ids_.insert(scratch_ids_.end(), first, first + n.count);
     free_buckets_.push_back(n.bucket);
     return;
@@ -204,7 +203,7 @@ void KdTreeNearest::build(Index node, int lo, int hi) {
     const Index bucket = new_bucket();
     for (int i = lo; i < hi; ++i) {
       std::copy_n(key_of(i), dim, bucket_key(bucket, i - lo));
-      bucket_ids_[static_cast<std::size_t>(bucket) * kLeafSize + static_cast<std::size_t>(i - lo)] =
+      bucket_ids_[slot_index(bucket, i - lo)] =
           scratch_ids_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
     }
     Node& n = nodes_[static_cast<std::size_t>(node)];
@@ -259,7 +258,7 @@ void KdTreeNearest::search(Index node, const Real* query, Real& best_d2, Index& 
   const Node& n = nodes_[static_cast<std::size_t>(node)];
   const auto dim = static_cast<std::size_t>(dim_);
   if (n.is_leaf()) {
-    const std::size_t first = static_cast<std::size_t>(n.bucket) * kLeafSize;
+    const std::size_t first = slot_index(n.bucket, 0);
     for (std::size_t i = first; i < first + static_cast<std::size_t>(n.count); ++i) {
       const Real d2 = squared_distance({query, dim}, {bucket_keys_.data() + i * dim, dim});
       if (better(d2, bucket_ids_[i], best_d2, best_id)) {

@@ -123,10 +123,12 @@ class KdTreeNearest final : public NearestNeighbors {
   Index new_bucket();
   void reserve_for(Index keys);
   int depth_below(Index node) const;
-  Real* bucket_key(Index bucket, int slot) {
-    return bucket_keys_.data() +
-           (static_cast<std::size_t>(bucket) * kLeafSize + static_cast<std::size_t>(slot)) *
-               static_cast<std::size_t>(dim_);
+  // Slot `slot` of bucket `bucket`: its id in bucket_ids_, its key at bucket_key().
+  static std::size_t slot_index(Index bucket, Index slot) {
+    return static_cast<std::size_t>(bucket) * kLeafSize + static_cast<std::size_t>(slot);
+  }
+  Real* bucket_key(Index bucket, Index slot) {
+    return bucket_keys_.data() + slot_index(bucket, slot) * static_cast<std::size_t>(dim_);
   }
 
   int dim_;
