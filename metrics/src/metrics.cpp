@@ -2,6 +2,7 @@
 #include "physplan/metrics/metrics.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace physplan::metrics {
 
@@ -58,6 +59,17 @@ Real work(const Trajectory& t) {
 Real duration(const Trajectory& t) { return t.steps() * t.dt; }
 
 Real path_length(const Trajectory& t) { return arc_length(t, 0, static_cast<int>(t.x.size()) - 1); }
+
+Real measure(Objective objective, const Trajectory& t) {
+  switch (objective) {
+    case Objective::kDuration: return duration(t);
+    case Objective::kPathLength: return path_length(t);
+    case Objective::kAction: return action(t);
+    case Objective::kSmoothness: return smoothness(t);
+    case Objective::kWork: return work(t);
+  }
+  throw std::invalid_argument("metrics::measure: unknown objective");
+}
 
 Summary summarize(const Trajectory& t) {
   return {action(t), power(t), smoothness(t), work(t), duration(t), path_length(t), t.segments()};

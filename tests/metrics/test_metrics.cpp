@@ -124,17 +124,35 @@ TEST(PathCost, SegmentCostsAddUpToTheMetricsOfTheReplay) {
       sum += cost.segment(tail, controls[static_cast<std::size_t>(i)],
                           trajectories[static_cast<std::size_t>(i)],
                           path.steps[static_cast<std::size_t>(i)], tail);
-    const Real expected = objective == Objective::kDuration     ? duration(t)
-                          : objective == Objective::kPathLength ? path_length(t)
-                          : objective == Objective::kAction     ? action(t)
-                          : objective == Objective::kSmoothness ? smoothness(t)
-                                                                : work(t);
+    const Real expected = measure(objective, t);
     EXPECT_NEAR(sum, expected, 1e-12 * std::max(Real{1.0}, expected)) << to_string(objective);
     EXPECT_GT(sum, 0.0) << to_string(objective);
     if (objective == Objective::kAction) {
       EXPECT_EQ(sum, expected);  // summed in the same order
     }
   }
+}
+
+TEST(Metrics, MeasureIsTheMetricOfEachObjective) {
+  PointMassSystem system(point_mass::open_field());
+  const Problem problem = system.problem();
+  ControlPath path;
+  path.state_dimension = 4;
+  path.control_dimension = 2;
+  path.step_size = 0.1;
+  path.states = problem.start;
+  std::vector<Real> end(4);
+  const std::vector<Real> u{0.6, -0.8};
+  ASSERT_EQ(system.propagator().propagate_while_valid(problem.start, u, 10, end), 10);
+  path.states.insert(path.states.end(), end.begin(), end.end());
+  path.controls = u;
+  path.steps = {10};
+  const Trajectory t = record(problem, path);
+  EXPECT_EQ(measure(Objective::kDuration, t), duration(t));
+  EXPECT_EQ(measure(Objective::kPathLength, t), path_length(t));
+  EXPECT_EQ(measure(Objective::kAction, t), action(t));
+  EXPECT_EQ(measure(Objective::kSmoothness, t), smoothness(t));
+  EXPECT_EQ(measure(Objective::kWork, t), work(t));
 }
 
 TEST(PathCost, ObjectivesByNameAndPowerIsNotOne) {

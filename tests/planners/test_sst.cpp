@@ -22,18 +22,6 @@ using point_mass::PointMassSystem;
 
 constexpr std::int64_t kBudget = 4000;  // iterations: the first solution comes after a few hundred
 
-// The metric of `objective` on the re-simulated trajectory.
-Real metric(Objective objective, const metrics::Trajectory& t) {
-  switch (objective) {
-    case Objective::kDuration: return metrics::duration(t);
-    case Objective::kPathLength: return metrics::path_length(t);
-    case Objective::kAction: return metrics::action(t);
-    case Objective::kSmoothness: return metrics::smoothness(t);
-    case Objective::kWork: return metrics::work(t);
-  }
-  return std::nan("");
-}
-
 class SstObjective : public ::testing::TestWithParam<Objective> {};
 
 // The planner sums lib's terms per segment as it grows the tree; the metrics sum the same terms
@@ -50,7 +38,7 @@ TEST_P(SstObjective, CostOfItsPathIsTheReSimulatedMetric) {
   const Real cost = r.improvements.back().cost;
   EXPECT_EQ(cost, sst.best_cost());
   const metrics::Trajectory t = metrics::record(problem, r.path);
-  const Real m = metric(GetParam(), t);
+  const Real m = metrics::measure(GetParam(), t);
   if (GetParam() == Objective::kAction)
     EXPECT_EQ(cost, m);
   else

@@ -27,18 +27,6 @@ using physplan::Real;
 
 namespace {
 
-// The metric of an objective on a re-simulated trajectory.
-Real metric(Objective objective, const metrics::Trajectory& t) {
-  switch (objective) {
-    case Objective::kDuration: return metrics::duration(t);
-    case Objective::kPathLength: return metrics::path_length(t);
-    case Objective::kAction: return metrics::action(t);
-    case Objective::kSmoothness: return metrics::smoothness(t);
-    case Objective::kWork: return metrics::work(t);
-  }
-  return std::nan("");
-}
-
 // [tutorial:path_cost]
 // The cost of a path as a planner computes it while growing its tree: each segment is
 // propagated from the state it starts at, and its cost is computed from the states the
@@ -79,7 +67,7 @@ int main() {
   bool costs_agree = true;
   for (Objective objective : physplan::kObjectives) {
     const Real by_segment = path_cost(problem, first.path, objective);
-    const Real measured = metric(objective, replayed);
+    const Real measured = metrics::measure(objective, replayed);
     const bool agree = std::fabs(by_segment - measured) <= 1e-12 * std::fabs(measured);
     costs_agree = costs_agree && agree;
     std::printf("  %-11s path cost %12.6f = metric %12.6f: %s\n",

@@ -36,6 +36,10 @@ Real work(const Trajectory& t);
 Real duration(const Trajectory& t);
 Real path_length(const Trajectory& t);
 
+// The metric of an objective (physplan/cost.hpp): what a planner optimising it measures as the
+// cost of its path, computed on the re-simulated trajectory.
+Real measure(Objective objective, const Trajectory& t);
+
 struct Summary {
   Real action = 0.0, power = 0.0, smoothness = 0.0, work = 0.0;
   Real duration = 0.0, path_length = 0.0;
