@@ -107,7 +107,7 @@ StepOutcome Sst::iterate() {
                 {trajectory_.data(), static_cast<std::size_t>(requested) * x_new_.size()});
   const auto sel = static_cast<std::size_t>(x_selected);
   if (steps < requested) {
-    if (++failures_[sel] == settings_.dead_end_failures && x_selected != 0) retire(x_selected);
+    if (x_selected != 0 && ++failures_[sel] == settings_.dead_end_failures) retire(x_selected);
     return StepOutcome::kContinue;
   }
   failures_[sel] = 0;

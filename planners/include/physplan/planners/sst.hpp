@@ -11,9 +11,10 @@
 //   2. Best-first selection: x_selected is the cheapest active node within delta_BN of x_rand,
 //      or, if there is none, the active node nearest to it.
 //   3. Apply a random control u for a random duration (min..max steps) from x_selected; if
-//      every step is valid, the end is x_new, and its cost x_selected's plus the segment's,
-//      under the objective (physplan/cost.hpp). An active node whose last dead_end_failures
-//      extensions all failed is retired: its witness loses its representative.
+//      every step is valid (not only a prefix, as in physplan's RRT), the end is x_new, and its
+//      cost x_selected's plus the segment's, under the objective (physplan/cost.hpp). An
+//      active node whose last dead_end_failures extensions all failed is retired: its witness
+//      loses its representative.
 //   4. If x_new satisfies the goal, it is the best solution (it is cheaper than the last, by
 //      step 3): its cost and time are recorded, and it replaces the last best. Stop if it costs
 //      at most cost_threshold; else go on improving until the budget ends.
@@ -43,8 +44,9 @@
 //     state with a cube pushed aside is no rival of one with the cube still in the way, so
 //     pruning keeps the progress of a push. The selection (step 2) measures the metric alone.
 //   - The active nodes are found through the witnesses: every active node is the representative
-//     of a witness within delta_s of it, so one nearest-neighbour structure over the witnesses
-//     answers both the selection's queries (exactly) and step 4's.
+//     of a witness within delta_s of it, so a nearest-neighbour structure over the witnesses'
+//     metric keys answers the selection's queries exactly (and step 5's, unless there are
+//     surroundings: then a second one over the whole keys does).
 //   - SST*, which also shrinks the two radii over time, is not implemented.
 #pragma once
 
