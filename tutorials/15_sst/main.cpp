@@ -4,7 +4,7 @@
 // Computes the cost of an RRT path under each of the paper's criteria segment by segment, as a
 // planner does (PathCost), and checks it against the metrics of the replay; then lets SST
 // minimise action on the same scene, prints its improvements, checks its witness invariant, and
-// draws the witnesses, the active and inactive nodes and both paths into 14_sst.svg.
+// draws the witnesses, the active and inactive nodes and both paths into 15_sst.svg.
 // See README.md beside this file for the walk-through.
 #include <cmath>
 #include <cstdint>
@@ -164,8 +164,8 @@ int main() {
   draw_path(first.path, R"(stroke="#f4a261" stroke-width="2" stroke-dasharray="6 4")");
   draw_path(best.path, R"(stroke="#d62828" stroke-width="2.5")");
   svg.text(0.2, 9.6, "sst (action): red; rrt: dashed; active edges teal, inactive grey");
-  svg.save("14_sst.svg");
-  std::printf("wrote 14_sst.svg\n");
+  svg.save("15_sst.svg");
+  std::printf("wrote 15_sst.svg\n");
   // [/tutorial:picture]
   return costs_agree && falling && best.solved() && h.back().cost == sst_measured &&
                  invariant_broken == 0
