@@ -113,21 +113,17 @@ std::unique_ptr<Planner> make_syclop_est(const Problem& problem, Parameters& p) 
   return make_syclop(problem, p, syclop::LowLevelKind::kEst);
 }
 
-// -- SST --
 std::unique_ptr<Planner> make_sst(const Problem& problem, Parameters& p) {
   SstSettings s;
-  s.goal_bias = p.get_real("goal_bias", s.goal_bias);
   s.selection_radius = p.get_real("selection_radius", s.selection_radius);
   s.pruning_radius = p.get_real("pruning_radius", s.pruning_radius);
   s.objective = parse_objective(p.get_string("objective", std::string(to_string(s.objective))),
                                 "planner 'sst': setting objective");
   s.cost_threshold = p.get_real("cost_threshold", s.cost_threshold);
+  s.dead_end_failures = p.get_int("dead_end_failures", s.dead_end_failures);
   s.nearest = parse_nearest(p.get_string("nearest", "kdtree"));
-  s.seed = p.get_seed("seed", s.seed);
-  p.reject_unknown();
-  return std::make_unique<Sst>(problem, s);
+  return std::make_unique<Sst>(problem, finish(p, s));
 }
-// -- end SST --
 
 struct Registry {
   std::mutex mutex;

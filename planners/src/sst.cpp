@@ -5,31 +5,24 @@
 #include <cmath>
 #include <string>
 
+#include "physplan/settings.hpp"
+
 namespace physplan {
 
 void SstSettings::validate() const {
-  check(goal_bias >= 0.0 && goal_bias <= 1.0,
-        "SstSettings.goal_bias = " + std::to_string(goal_bias) + ": expected a value in [0, 1]");
-  check(selection_radius > 0.0 && selection_radius <= 1.0,
-        "SstSettings.selection_radius = " + std::to_string(selection_radius) +
-            ": expected a fraction of the metric box's diagonal in (0, 1]");
-  check(pruning_radius >= 0.0 && pruning_radius <= 1.0,
-        "SstSettings.pruning_radius = " + std::to_string(pruning_radius) +
-            ": expected a fraction of the metric box's diagonal in [0, 1]");
-  check(dead_end_failures >= 0,
-        "SstSettings.dead_end_failures = " + std::to_string(dead_end_failures) +
-            ": expected >= 0 (0: never retire a node)");
-  check(cost_threshold >= 0.0 && std::isfinite(cost_threshold),
-        "SstSettings.cost_threshold = " + std::to_string(cost_threshold) +
-            ": expected a finite value >= 0 (0: no threshold)");
+  check_range("SstSettings.goal_bias", goal_bias, 0.0, 1.0);
+  check_range("SstSettings.selection_radius", selection_radius, 0.0, 1.0, true,
+              " (a fraction of the metric box's diagonal)");
+  check_range("SstSettings.pruning_radius", pruning_radius, 0.0, 1.0, false,
+              " (a fraction of the metric box's diagonal; 0: no pruning)");
+  check_at_least("SstSettings.dead_end_failures", dead_end_failures, 0);
+  check_at_least("SstSettings.cost_threshold", cost_threshold, 0.0);
+  check(std::isfinite(cost_threshold), "SstSettings.cost_threshold = " +
+                                           std::to_string(cost_threshold) +
+                                           ": expected a finite value (0: no threshold)");
 }
 
 namespace {
-
-const SstSettings& validated(const SstSettings& s) {
-  s.validate();
-  return s;
-}
 
 // The diagonal of the box the metric embedding of every in-bounds state lies in.
 Real metric_diagonal(const StateSpace& space) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "physplan/contract/contract.hpp"
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/planners/registry.hpp"
 #include "physplan/planners/sst.hpp"
@@ -231,15 +232,19 @@ TEST(Sst, RegistryTakesTheObjectiveAndRejectsPowerSayingWhy) {
     EXPECT_NE(message.find("signed"), std::string::npos) << message;
     EXPECT_NE(message.find("work"), std::string::npos) << message;
   }
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"selection_radius", "0"}, {"pruning_radius", "-0.1"}, {"cost_threshold", "-1"}}) {
-    try {
-      make_planner("sst", system.problem(), {{key, value}});
-      ADD_FAILURE() << key << " = " << value << " was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  }
+}
+
+// The contract's check, with SST's own ranges: each value just outside what SstSettings accepts.
+TEST(Sst, RejectsOutOfRangeSettingsNamingThem) {
+  contract::ContractOptions options;
+  options.bad_settings = {{"selection_radius", "0"},    {"selection_radius", "1.5"},
+                          {"pruning_radius", "-0.1"},   {"pruning_radius", "1.5"},
+                          {"cost_threshold", "-1"},     {"dead_end_failures", "-1"},
+                          {"objective", "power"},       {"objective", "speed"},
+                          {"nearest", "octree"}};
+  const contract::PropertyResult r =
+      contract::check_rejects_bad_settings(contract::registered("sst"), options);
+  EXPECT_TRUE(r.passed) << r.message;
 }
 
 }  // namespace
