@@ -17,8 +17,8 @@
 #include <set>
 #include <thread>
 
-#include "physplan/cost.hpp"
 #include "palette.hpp"
+#include "physplan/cost.hpp"
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/planners/registry.hpp"

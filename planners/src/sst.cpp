@@ -17,9 +17,9 @@ void SstSettings::validate() const {
               " (a fraction of the metric box's diagonal; 0: no pruning)");
   check_at_least("SstSettings.dead_end_failures", dead_end_failures, 0);
   check_at_least("SstSettings.cost_threshold", cost_threshold, 0.0);
-  check(std::isfinite(cost_threshold), "SstSettings.cost_threshold = " +
-                                           std::to_string(cost_threshold) +
-                                           ": expected a finite value (0: no threshold)");
+  check(std::isfinite(cost_threshold),
+        "SstSettings.cost_threshold = " + std::to_string(cost_threshold) +
+            ": expected a finite value (0: no threshold)");
 }
 
 namespace {

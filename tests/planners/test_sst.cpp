@@ -237,11 +237,10 @@ TEST(Sst, RegistryTakesTheObjectiveAndRejectsPowerSayingWhy) {
 // The contract's check, with SST's own ranges: each value just outside what SstSettings accepts.
 TEST(Sst, RejectsOutOfRangeSettingsNamingThem) {
   contract::ContractOptions options;
-  options.bad_settings = {{"selection_radius", "0"},    {"selection_radius", "1.5"},
-                          {"pruning_radius", "-0.1"},   {"pruning_radius", "1.5"},
-                          {"cost_threshold", "-1"},     {"dead_end_failures", "-1"},
-                          {"objective", "power"},       {"objective", "speed"},
-                          {"nearest", "octree"}};
+  options.bad_settings = {
+      {"selection_radius", "0"}, {"selection_radius", "1.5"}, {"pruning_radius", "-0.1"},
+      {"pruning_radius", "1.5"}, {"cost_threshold", "-1"},    {"dead_end_failures", "-1"},
+      {"objective", "power"},    {"objective", "speed"},      {"nearest", "octree"}};
   const contract::PropertyResult r =
       contract::check_rejects_bad_settings(contract::registered("sst"), options);
   EXPECT_TRUE(r.passed) << r.message;
