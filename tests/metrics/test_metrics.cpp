@@ -116,6 +116,13 @@ TEST(PathCost, SegmentCostsAddUpToTheMetricsOfTheReplay) {
   }
   const Trajectory t = record(problem, path);
   ASSERT_TRUE(t.all_steps_valid);
+  // measure() is the metric of each objective,
+  EXPECT_EQ(measure(Objective::kDuration, t), duration(t));
+  EXPECT_EQ(measure(Objective::kPathLength, t), path_length(t));
+  EXPECT_EQ(measure(Objective::kAction, t), action(t));
+  EXPECT_EQ(measure(Objective::kSmoothness, t), smoothness(t));
+  EXPECT_EQ(measure(Objective::kWork, t), work(t));
+  // and the segments' costs add up to it.
   for (Objective objective : kObjectives) {
     const PathCost cost(objective, {}, problem.step_size(), 4);
     PathTail tail = cost.start(problem.start);
@@ -131,28 +138,6 @@ TEST(PathCost, SegmentCostsAddUpToTheMetricsOfTheReplay) {
       EXPECT_EQ(sum, expected);  // summed in the same order
     }
   }
-}
-
-TEST(Metrics, MeasureIsTheMetricOfEachObjective) {
-  PointMassSystem system(point_mass::open_field());
-  const Problem problem = system.problem();
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = 0.1;
-  path.states = problem.start;
-  std::vector<Real> end(4);
-  const std::vector<Real> u{0.6, -0.8};
-  ASSERT_EQ(system.propagator().propagate_while_valid(problem.start, u, 10, end), 10);
-  path.states.insert(path.states.end(), end.begin(), end.end());
-  path.controls = u;
-  path.steps = {10};
-  const Trajectory t = record(problem, path);
-  EXPECT_EQ(measure(Objective::kDuration, t), duration(t));
-  EXPECT_EQ(measure(Objective::kPathLength, t), path_length(t));
-  EXPECT_EQ(measure(Objective::kAction, t), action(t));
-  EXPECT_EQ(measure(Objective::kSmoothness, t), smoothness(t));
-  EXPECT_EQ(measure(Objective::kWork, t), work(t));
 }
 
 TEST(PathCost, ObjectivesByNameAndPowerIsNotOne) {
