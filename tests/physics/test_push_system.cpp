@@ -135,6 +135,42 @@ TEST(PushSystem, TrajectoryHoldsEveryStepAndEndsAtTo) {
   EXPECT_TRUE(std::equal(to.begin(), to.end(), trajectory.end() - static_cast<long>(dim)));
 }
 
+TEST(PushSystem, WithOrWithoutATrajectoryThePropagationIsTheSame) {
+  // The states of a propagation are read out of ODE once each, into the trajectory when one is
+  // asked for and into scratch otherwise: both must give the same bits, also when a step is
+  // rejected (the validator below refuses the 7th of every propagation).
+  struct SeventhRejected final : pp::StepValidator {
+    int calls = 0;
+    bool is_step_valid(physplan::StateView, physplan::StateView,
+                       std::span<const pp::Contact>) override {
+      return ++calls % 7 != 0;
+    }
+  };
+  for (const bool rejecting : {false, true}) {
+    SeventhRejected validator;
+    pp::PushSystem system(pp::load_scene(kScenes + "/paper_b.yaml"));
+    if (rejecting) system.set_validator(&validator);
+    const std::size_t dim = system.start().size();
+    physplan::Rng rng(kSeed);
+    std::vector<Real> x = system.start(), alone(dim), with(dim), trajectory(50 * dim);
+    std::vector<Real> u(2);
+    for (int i = 0; i < 30; ++i) {
+      system.problem().control_space->sample_uniform(rng, u);
+      const int steps = static_cast<int>(rng.uniform_int(10, 50));
+      validator.calls = 0;
+      const int k = system.propagator().propagate_while_valid(x, u, steps, alone);
+      validator.calls = 0;
+      ASSERT_EQ(system.propagator().propagate_while_valid(x, u, steps, with, trajectory), k);
+      ASSERT_TRUE(same_bits(alone, with)) << "propagation " << i;
+      if (k > 0) {
+        const auto last = trajectory.begin() + static_cast<long>((k - 1) * dim);
+        EXPECT_TRUE(std::equal(with.begin(), with.end(), last));
+        x = with;
+      }
+    }
+  }
+}
+
 TEST(PushSystem, RobotTouchingAFixedBodyStopsThePropagation) {
   pp::PushSystem system(pp::load_scene(kScenes + "/paper_a.yaml"));
   auto& prop = system.propagator();
@@ -148,6 +184,28 @@ TEST(PushSystem, RobotTouchingAFixedBodyStopsThePropagation) {
   EXPECT_EQ(prop.last_stop_reason(), pp::StopReason::kRobotTouchesFixed);
   EXPECT_LT(to[1], 149.0 - 10.0);  // the last valid state does not touch it
   EXPECT_TRUE(prop.is_valid(to));
+}
+
+TEST(PushSystem, AFailedLcpSolveStopsThePropagation) {
+  // Rigid constraints (cfm 0): pressing the cube into the east wall, the first ODE step's LCP
+  // solve fails (test_world.cpp), so not even one propagation step is valid.
+  const std::string text =
+      "length_unit: mm\n"
+      "world: {cfm: 0, contact: {soft_cfm: 0}, friction: {default: 0.15}}\n"
+      "robot: {radius: 10, mass: 1, start: [118.9, 0]}\n"
+      "goal: {position: [-100, 100], radius: 10}\n"
+      "bodies:\n"
+      "  - {name: east, shape: box, size: [2, 300, 50], pose: [150, 0, 0], category: fixed}\n"
+      "  - {name: cube, shape: box, size: [20, 20, 20], pose: [138.9, 0, 0], mass: 0.5, "
+      "category: free}\n";
+  pp::PushSystem system(pp::parse_scene(text, "rigid.yaml"));
+  auto& prop = system.propagator();
+  std::vector<Real> to(system.start().size());
+  const std::vector<Real> east = {10.0, 0.0};
+  EXPECT_EQ(prop.propagate_while_valid(system.start(), east, 10, to), 0);
+  EXPECT_EQ(prop.last_stop_reason(), pp::StopReason::kSolverFailed);
+  EXPECT_EQ(prop.stops()[static_cast<std::size_t>(pp::StopReason::kSolverFailed)], 1);
+  EXPECT_TRUE(same_bits(to, system.start()));  // the valid prefix is empty: `to` is the start
 }
 
 TEST(PushSystem, LeavingTheVelocityBoundsStopsThePropagation) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 
 #include "physplan/propagator.hpp"
 #include "physplan/systems/point_mass.hpp"
@@ -16,8 +17,8 @@ class FreezablePropagator final : public Propagator {
  public:
   explicit FreezablePropagator(Propagator& inner) : inner_(inner) {}
   int propagate_while_valid(StateView from, ControlView u, int steps, MutableStateView to,
-                            MutableStateView trajectory) override {
-    if (!frozen) return inner_.propagate_while_valid(from, u, steps, to, trajectory);
+                            MutableStateView trajectory, const Deadline& deadline) override {
+    if (!frozen) return inner_.propagate_while_valid(from, u, steps, to, trajectory, deadline);
     std::copy(from.begin(), from.end(), to.begin());
     return 0;
   }
@@ -34,9 +35,9 @@ class CountingPropagator final : public Propagator {
  public:
   explicit CountingPropagator(Propagator& inner) : inner_(inner) {}
   int propagate_while_valid(StateView from, ControlView u, int steps, MutableStateView to,
-                            MutableStateView trajectory) override {
+                            MutableStateView trajectory, const Deadline& deadline) override {
     ++propagations;
-    return inner_.propagate_while_valid(from, u, steps, to, trajectory);
+    return inner_.propagate_while_valid(from, u, steps, to, trajectory, deadline);
   }
   bool is_valid(StateView x) override {
     ++validity_checks;
@@ -53,6 +54,12 @@ class CountingPropagator final : public Propagator {
 inline point_mass::Scene unreachable_goal(point_mass::Scene scene) {
   scene.goal_radius = 1e-9;
   return scene;
+}
+
+// A registered planner's name as a GoogleTest parameter name ("syclop-rrt" -> "syclop_rrt").
+inline std::string test_name(std::string planner) {
+  std::replace(planner.begin(), planner.end(), '-', '_');
+  return planner;
 }
 
 }  // namespace physplan::testing_support

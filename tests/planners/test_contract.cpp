@@ -5,6 +5,7 @@
 //   - return paths that replay exactly, with controls in bounds and durations within limits,
 //   - give the same result for the same seed, and start afresh after clear(),
 //   - reject bad settings naming the field,
+//   - solve a start that is already in the goal at once, with the empty path,
 //   - solve both point-mass scenes in at least 19 of 20 seeds within a fixed iteration budget.
 // The checks live in physplan::contract (tests/contract), which the coursework graders run too;
 // this file is their GoogleTest face.
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "physplan/contract/contract.hpp"
+#include "planner_test_support.hpp"
 
 namespace physplan {
 namespace {
@@ -57,16 +59,17 @@ TEST_P(PlannerContract, InvalidStartIsAStatus) {
   EXPECT_TRUE(holds(contract::check_invalid_start(planner)));
 }
 
+TEST_P(PlannerContract, StartInTheGoalIsSolvedAtOnceWithTheEmptyPath) {
+  EXPECT_TRUE(holds(contract::check_start_in_goal(planner)));
+}
+
 TEST_P(PlannerContract, RejectsBadSettingsNamingTheField) {
   EXPECT_TRUE(holds(contract::check_rejects_bad_settings(planner)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, PlannerContract, ::testing::ValuesIn(planner_names()),
-                         [](const ::testing::TestParamInfo<std::string>& param_info) {
-                           std::string name = param_info.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
+                         [](const auto& param_info) {
+                           return testing_support::test_name(param_info.param);
                          });
 
 }  // namespace

@@ -32,7 +32,7 @@ class ScriptedPropagator final : public Propagator {
  public:
   std::vector<std::vector<Point>> script;
   int propagate_while_valid(StateView from, ControlView, int steps, MutableStateView to,
-                            MutableStateView trajectory) override {
+                            MutableStateView trajectory, const Deadline&) override {
     std::copy(from.begin(), from.end(), to.begin());
     if (next_ >= script.size()) return 0;
     const std::vector<Point>& motion = script[next_++];

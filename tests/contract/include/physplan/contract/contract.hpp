@@ -62,7 +62,9 @@ PropertyResult check_iteration_budget(const PlannerUnderTest& planner,
 // goal and replays with every step valid; an exact one would end in the goal.
 PropertyResult check_truthful_status(const PlannerUnderTest& planner,
                                      const ContractOptions& options = {});
-// With an unreachable goal, solve({.max_seconds = t}) returns after t (within 0.75 t .. 3 s).
+// With an unreachable goal, solve({.max_seconds = t}) returns after t (within 0.75 t .. 3 s);
+// and within t + 0.5 s of wall time when one propagation step costs a second (the planner hands
+// its propagations solve()'s deadline, as Planner::propagate() does).
 PropertyResult check_time_limit(const PlannerUnderTest& planner,
                                 const ContractOptions& options = {});
 // Two planners with the same seed give the same status, path and iteration count.
@@ -76,6 +78,10 @@ PropertyResult check_step_equals_solve(const PlannerUnderTest& planner,
                                        const ContractOptions& options = {});
 // A start inside an obstacle is the status kInvalidStart, not an exception.
 PropertyResult check_invalid_start(const PlannerUnderTest& planner,
+                                   const ContractOptions& options = {});
+// A start that satisfies the goal is solved at once: the first step() says solved, the status is
+// kExact with the empty path from the start, after no iteration and no propagation.
+PropertyResult check_start_in_goal(const PlannerUnderTest& planner,
                                    const ContractOptions& options = {});
 // goal_bias = 1.5, -0.1 or "x", an unknown setting, "x" for every setting the planner declares
 // (the known settings its unknown-setting error lists) and options.bad_settings all throw
