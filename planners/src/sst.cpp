@@ -91,8 +91,9 @@ StepOutcome Sst::iterate() {
   const Index x_selected = select(x_rand_);
 
   // Step 3: a random control for a random duration from x_selected, valid for all of it; an
-  // active node whose last extensions all failed is retired as a dead end. Then the cost, and
-  // the bound: a node no cheaper than the best solution cannot lead to a better one.
+  // active node whose last extensions all failed (not cut short by solve()'s time limit) is
+  // retired as a dead end. Then the cost, and the bound: a node no cheaper than the best
+  // solution cannot lead to a better one.
   problem_.control_space->sample_uniform(rng_, u_);
   const int requested = sample_steps();
   const int steps =
@@ -100,7 +101,8 @@ StepOutcome Sst::iterate() {
                 {trajectory_.data(), static_cast<std::size_t>(requested) * x_new_.size()});
   const auto sel = static_cast<std::size_t>(x_selected);
   if (steps < requested) {
-    if (x_selected != 0 && ++failures_[sel] == settings_.dead_end_failures) retire(x_selected);
+    if (x_selected != 0 && !deadline_cut() && ++failures_[sel] == settings_.dead_end_failures)
+      retire(x_selected);
     return StepOutcome::kContinue;
   }
   failures_[sel] = 0;
