@@ -14,15 +14,15 @@
 #include <string>
 #include <vector>
 
-#include "figures.hpp"
-#include "ompl_log.hpp"
-#include "page.hpp"
-#include "palette.hpp"
+#include "physplan/bench/figures.hpp"
+#include "physplan/bench/ompl_log.hpp"
+#include "physplan/bench/page.hpp"
+#include "physplan/bench/palette.hpp"
+#include "physplan/bench/pictures.hpp"
+#include "physplan/bench/report.hpp"
+#include "physplan/bench/runs_csv.hpp"
 #include "physplan/physics/push_system.hpp"
 #include "physplan/physics/scene_svg.hpp"
-#include "pictures.hpp"
-#include "report.hpp"
-#include "runs_csv.hpp"
 
 namespace physplan::bench {
 namespace {
@@ -110,7 +110,8 @@ RunRecord record(const std::string& scene, const std::string& planner, int run, 
 // failure and one approximate solution, EST never successful.
 Config sample_config(const std::string& out_dir) {
   Config c;
-  c.scenes = {{"paper_a", kScenes + "/paper_a.yaml"}, {"paper_b", kScenes + "/paper_b.yaml"}};
+  c.scenes = {{"paper_a", kScenes + "/paper_a.yaml", ""},
+              {"paper_b", kScenes + "/paper_b.yaml", ""}};
   c.planners = {"rrt", "est", "kpiece"};
   c.runs = 4;
   c.time_limit = 10.0;
@@ -475,7 +476,7 @@ TEST(Page, ShowsTheFiguresTablesAndEscapesNamesAndDescriptions) {
                             "description: \"" + description + "\"");
   std::ofstream(dir.file("evil.yaml")) << yaml;
   Config c = sample_config(dir.file("out"));
-  c.scenes[1] = {name, dir.file("evil.yaml")};
+  c.scenes[1] = {name, dir.file("evil.yaml"), ""};
   std::vector<RunRecord> records = sample_records();
   for (RunRecord& r : records)
     if (r.scene == "paper_b") r.scene = name;
