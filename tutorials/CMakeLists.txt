@@ -319,3 +319,20 @@ if(TARGET physplan_bench)  # bench/paper: needs physics, knowledge and metrics
                [[wrote 14_scenes\.svg]])
 endif()
 # -- end 14_scenes --
+# -- 15_sst (SST and the cost of a path) --
+if(TARGET physplan_metrics)
+  physplan_add_tutorial(15_sst LIBS physplan::planners physplan::metrics
+    CHECKPOINT [[^rrt, seed 1: exact, [0-9]+ segments$]]
+               [[^  duration +path cost +[0-9.]+ = metric +[0-9.]+: yes$]]
+               [[^  path_length +path cost +[0-9.]+ = metric +[0-9.]+: yes$]]
+               [[^  action +path cost +[0-9.]+ = metric +[0-9.]+: yes$]]
+               [[^  smoothness +path cost +[0-9.]+ = metric +[0-9.]+: yes$]]
+               [[^  work +path cost +[0-9.]+ = metric +[0-9.]+: yes$]]
+               [[^sst, action, seed 1: first solution after [0-9]+ iterations, action [0-9.]+$]]
+               [[^improved [1-9][0-9]* times; after 20000 iterations: action [0-9.]+ \([0-9]+ % of the first\)$]]
+               [[every improvement cheaper than the one before: yes]]
+               [[^its path: exact, action [0-9.]+, re-simulated [0-9.]+: equal]]
+               [[witness invariant \(one active node each at most, no inactive leaf\): yes]]
+               [[wrote 15_sst\.svg]])
+endif()
+# -- end 15_sst --

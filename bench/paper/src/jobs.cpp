@@ -8,6 +8,7 @@
 #include <set>
 
 #include "physplan/bench/runner.hpp"
+#include "physplan/cost.hpp"
 #include "physplan/planners/registry.hpp"
 
 namespace physplan::bench {
@@ -109,6 +110,7 @@ void validate(const Config& c) {
     for (const std::string& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("--planners: unknown planner '" + p + "'; known: " + known);
   }
+  if (!c.objective.empty()) parse_objective(c.objective, "--objective");
   std::map<std::string, std::string> scenes;  // name -> file
   for (const SceneRef& s : c.scenes) {
     const auto [it, fresh] = scenes.emplace(s.name, s.file);

@@ -20,6 +20,7 @@ json to_json(const Config& c) {
   return {{"scenes", scenes},
           {"planners", c.planners},
           {"planner_settings", c.planner_settings},
+          {"objective", c.objective},
           {"runs", c.runs},
           {"time_limit", c.time_limit},
           {"seed", c.seed},
@@ -102,6 +103,7 @@ Config config_from_json(const json& j, const std::string& file) {
   if (!settings.is_object()) read.fail("planner_settings", "an object of strings", settings);
   for (const auto& [key, value] : settings.items())
     c.planner_settings[key] = read.text(settings, key);
+  c.objective = read.text(j, "objective");
   c.runs = static_cast<int>(read.integer(j, "runs", 1, kMaxRuns));
   c.time_limit = read.number(j, "time_limit");
   c.seed = read.unsigned_integer(j, "seed");

@@ -31,14 +31,21 @@ struct Rules {
 
 // What a planner is given: its seed, the scene's goal bias, and the configuration's settings.
 ParameterMap planner_parameters(const Config& config, const physics::Scene& scene,
-                                std::uint64_t seed) {
-  ParameterMap p = config.planner_settings;
+                                const std::string& planner, std::uint64_t seed) {
+  ParameterMap p = planner_settings(config, planner);
   p["seed"] = std::to_string(seed);
   p["goal_bias"] = std::to_string(scene.planning.goal_bias);
   return p;
 }
 
 }  // namespace
+
+ParameterMap planner_settings(const Config& config, const std::string& planner) {
+  ParameterMap p = config.planner_settings;
+  if (!config.objective.empty() && has_planner(planner) && planner_entry(planner).optimizes)
+    p["objective"] = config.objective;
+  return p;
+}
 
 SharedEstimates shared_estimates(const Config& config, const physics::Scene& scene) {
   physics::PushSystem system(scene);
@@ -74,8 +81,9 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   const Problem problem = system.problem();
 
   // Plan.
-  auto planner = make_planner(job.planner, problem, planner_parameters(config, scene, job.seed),
-                              prepared.shared);
+  auto planner =
+      make_planner(job.planner, problem, planner_parameters(config, scene, job.planner, job.seed),
+                   prepared.shared);
   const PlannerResult result = planner->solve({.max_seconds = config.time_limit});
   r.status = std::string(to_string(result.status));
   r.time = result.counters.total_seconds;

@@ -189,6 +189,9 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
         differs("another planner setting " + key + " (" + text(then, saved.planner_settings) +
                 " then, " + text(here, now.planner_settings) + " now)");
     }
+  if (saved.objective != now.objective)
+    differs("another --objective (" + (saved.objective.empty() ? "(not set)" : saved.objective) +
+            " then, " + (now.objective.empty() ? "(not set)" : now.objective) + " now)");
   if (saved.time_limit != now.time_limit) differs("another --time-limit");
   if (saved.seed != now.seed) differs("another --seed");
   if (saved.rules != now.rules) differs("another --no-rules setting");
@@ -203,13 +206,13 @@ std::string lines_of(const std::vector<RunRecord>& records) {
   return text;
 }
 
-// The report's options: the settings every planner was given (the same for all, as in the
-// paper), the scene's goal bias apart.
+// The report's options: the settings each planner was given (the same for all, as in the
+// paper, but an optimising planner's objective), the scene's goal bias apart.
 ReportOptions report_options(const Config& config, const std::string& started_at) {
   ReportOptions options;
   options.started_at = started_at;
   for (const std::string& planner : config.planners)
-    options.planner_settings[planner] = config.planner_settings;
+    options.planner_settings[planner] = planner_settings(config, planner);
   return options;
 }
 

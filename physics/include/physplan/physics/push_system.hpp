@@ -119,7 +119,8 @@ class PushSystem {
   // The scene's initial state (everything at rest at its pose), canonical.
   const std::vector<Real>& start() const { return start_; }
 
-  // Start, goal, spaces, propagator; control durations from the scene's planning defaults.
+  // Start, goal, spaces, propagator; control durations from the scene's planning defaults;
+  // as surroundings the (x, y) of every movable body.
   Problem problem();
 
   // Where a body's 13 numbers start in a state, or -1 for a fixed body. The robot is at 0.
@@ -133,6 +134,8 @@ class PushSystem {
   BallGoal goal_;
   std::unique_ptr<PushPropagator> propagator_;
   std::vector<Real> start_;
+  // Problem::surroundings: every movable body's (x, y); null without movable bodies.
+  std::unique_ptr<CoordinateProjection> surroundings_;
 };
 
 }  // namespace physplan::physics

@@ -31,6 +31,8 @@ struct Config {
   bool rules = true;         // plan with the knowledge module's rules
   // What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
   std::map<std::string, std::string> planner_settings;
+  // --objective: the cost optimising planners (sst) minimise, given to them alone; empty: theirs.
+  std::string objective;
   int workers = 2;
   int shard_index = 1, shard_count = 1;  // --shard K/N
   std::string out_dir = "results";

@@ -48,6 +48,11 @@ struct RunOutcome {
   std::string picture_error;  // why the picture could not be written; empty if it was (or none)
 };
 
+// The settings `planner` is given besides its seed and the scene's goal bias: the
+// configuration's planner_settings, and for an optimising planner (PlannerEntry::optimizes)
+// the configuration's objective, if one is set.
+ParameterMap planner_settings(const Config& config, const std::string& planner);
+
 // Plans one run and checks it: replay from the start under the paper's rules, metrics on the
 // re-simulated trajectory. When `picture_file` is not empty, draws the scene, tree and solution;
 // a picture that cannot be written is reported in the outcome, the record is kept.
@@ -78,9 +83,9 @@ struct OutputIncomplete : std::runtime_error {
 
 // Joins the results of several output folders (shards) into `out_dir` and writes the report.
 // Refused before any work: a folder without results.jsonl or config.json, configurations that
-// differ but for the shard and --runs (scenes' content, planners, their settings, limit, seed,
-// rules), a run recorded twice with different outcomes, and an `out_dir` that already holds
-// results unless `force`. A report file that cannot be written: OutputIncomplete, at the end.
+// differ but for the shard and --runs (scenes' content, planners, their settings, objective,
+// limit, seed, rules), a run recorded twice with different outcomes, and an `out_dir` that already
+// holds results unless `force`. A report file that cannot be written: OutputIncomplete, at the end.
 void merge_results(const std::vector<std::string>& dirs, const std::string& out_dir,
                    std::ostream& log, bool force = false);
 
