@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The collision layer: FCL shapes for the robot and every body, a bounding-box test per pair
-// before FCL's narrow phase, and the floor's support points. See contacts.hpp for the why.
+// The collision layer: FCL shapes for the robot and every body, FCL's broad phase (two dynamic
+// AABB trees) choosing the pairs for FCL's narrow phase, and the floor's support points. See
+// contacts.hpp for the why.
 #include "physplan/physics/contacts.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/broadphase/detail/hierarchy_tree.h>
 #include <fcl/fcl.h>
 
 namespace physplan::physics {
@@ -27,13 +32,35 @@ bool is_sound(const fcl::Contactd& c) {
          std::fabs(c.normal.squaredNorm() - 1.0) <= kUnitNormalTolerance;  // false for NaN
 }
 
-// An axis-aligned box, for the cheap test before FCL.
+// An axis-aligned box, what the broad phase sorts bodies by.
 struct Aabb {
   Eigen::Vector3d lo, hi;
-  bool overlaps(const Aabb& o) const {
-    return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
-  }
 };
+
+// A body in FCL's broad phase. FCL would box it by its own rule; the box is set here instead, so
+// that the pairs handed to the narrow phase do not depend on FCL's rule (a rotated box gets the
+// cube around its bounding sphere either way). `index`: the slot of a movable body, the index in
+// Impl::fixed of a fixed one.
+class BroadPhaseBody : public fcl::CollisionObjectd {
+ public:
+  BroadPhaseBody(const std::shared_ptr<fcl::CollisionGeometryd>& geometry, int index)
+      : fcl::CollisionObjectd(geometry), index_(index) {}
+  void set_box(const Aabb& box) {
+    aabb.min_ = box.lo;
+    aabb.max_ = box.hi;
+  }
+  int index() const { return index_; }
+
+ private:
+  int index_;
+};
+
+// A candidate pair, as one number whose order is collide()'s: the lower slot, then fixed bodies
+// (by index) before movable ones (by slot).
+std::uint64_t pair_key(int slot, bool movable, int other) {
+  return (static_cast<std::uint64_t>(slot) << 32) | (static_cast<std::uint64_t>(movable) << 31) |
+         static_cast<std::uint64_t>(other);
+}
 
 // The corners of a box or an extruded polygon in its body frame (bottom ring, then top ring),
 // and the FCL shape. Spheres have no corners.
@@ -85,12 +112,114 @@ struct ContactGenerator::Impl {
     int id;
     ShapeModel shape;
     BodyPose pose;
-    Aabb box;
   };
   std::vector<ShapeModel> movable;  // per slot
   std::vector<Fixed> fixed;
   fcl::CollisionRequestd request;
-  mutable std::vector<Aabb> boxes;  // per slot, scratch of collide()
+
+  // The broad phase: the fixed bodies in FCL's dynamic AABB tree manager, built once; the
+  // movable bodies in the tree that manager is made of (FCL's HierarchyTree), one leaf per slot,
+  // re-placed when its body's box moves (O(log N)). The manager itself is not used for them:
+  // each update() of it walks the whole tree to measure its height, which would make a step
+  // cost O(N) again. Queries of both go through the manager's own tree search.
+  std::vector<std::unique_ptr<BroadPhaseBody>> fixed_objects, movable_objects;  // per body
+  fcl::DynamicAABBTreeCollisionManagerd fixed_tree;
+  fcl::detail::HierarchyTree<fcl::AABBd> movable_tree;
+  std::vector<fcl::detail::NodeBase<fcl::AABBd>*> leaves;  // per slot
+  std::vector<BodyPose> poses;                             // per slot
+  std::vector<char> queried;                               // per slot, during pairs()
+  std::vector<std::uint64_t> candidates;                   // pair_key()s, during pairs()
+  std::vector<int> all_slots, all_touched;                 // scratch of collide()
+  int querying = 0;                                        // the slot whose box is being looked up
+
+  void move(int slot, const BodyPose& pose) {
+    const auto s = static_cast<std::size_t>(slot);
+    poses[s] = pose;
+    // The cube around the bounding sphere: cheap, and tight enough to spare FCL the pairs that
+    // are far apart.
+    const double r = movable[s].bounding_radius;
+    BroadPhaseBody& body = *movable_objects[s];
+    body.set_box({pose.translation().array() - r, pose.translation().array() + r});
+    // A leaf's box may stay larger than its body's (FCL keeps it while it holds the new one):
+    // on_movable() compares the bodies' own boxes.
+    if (s < leaves.size()) movable_tree.update(leaves[s], body.getAABB());
+  }
+
+  // The broad phase's answers, one leaf whose box overlaps the queried slot's at a time.
+  static bool on_fixed(fcl::CollisionObjectd* leaf, fcl::CollisionObjectd* /*query*/, void* data) {
+    Impl& m = *static_cast<Impl*>(data);
+    m.candidates.push_back(
+        pair_key(m.querying, false, static_cast<BroadPhaseBody*>(leaf)->index()));
+    return false;  // go on
+  }
+  static bool on_movable(fcl::CollisionObjectd* leaf, fcl::CollisionObjectd* query, void* data) {
+    Impl& m = *static_cast<Impl*>(data);
+    if (!leaf->getAABB().overlap(query->getAABB())) return false;  // only the leaf's box did
+    const int s = m.querying, t = static_cast<BroadPhaseBody*>(leaf)->index();
+    // Itself, or a pair the other slot's own query finds too (it comes first): not again.
+    if (t == s || (t < s && m.queried[static_cast<std::size_t>(t)])) return false;
+    m.candidates.push_back(pair_key(std::min(s, t), true, std::max(s, t)));
+    return false;
+  }
+
+  int pairs(std::span<const int> slots, std::vector<Contact>& out, std::vector<int>& touched,
+            const ContactGenerator& generator) {
+    // Step 1: the candidate pairs, from the two trees, in collide()'s order.
+    candidates.clear();
+    for (int s : slots) queried[static_cast<std::size_t>(s)] = 1;
+    for (int s : slots) {
+      querying = s;
+      BroadPhaseBody* body = movable_objects[static_cast<std::size_t>(s)].get();
+      fixed_tree.collide(body, this, on_fixed);
+      fcl::detail::dynamic_AABB_tree::collisionRecurse<double>(movable_tree.getRoot(), body, this,
+                                                               on_movable);
+    }
+    for (int s : slots) queried[static_cast<std::size_t>(s)] = 0;
+    std::sort(candidates.begin(), candidates.end());
+    // Step 2: FCL's narrow phase on each.
+    int unsound = 0;
+    for (const std::uint64_t key : candidates) {
+      const auto s = static_cast<std::size_t>(key >> 32);
+      const bool with_movable = ((key >> 31) & 1U) != 0;
+      const auto other = static_cast<std::size_t>(key & 0x7fffffffU);
+      const std::size_t found = out.size();
+      const int a = generator.id_of_slot(static_cast<int>(s));
+      int bad = 0;
+      if (with_movable) {
+        bad =
+            narrow(a, *movable[s].geometry, poses[s], generator.id_of_slot(static_cast<int>(other)),
+                   *movable[other].geometry, poses[other], out);
+      } else {
+        const Fixed& f = fixed[other];
+        bad = narrow(a, *movable[s].geometry, poses[s], f.id, *f.shape.geometry, f.pose, out);
+      }
+      unsound += bad;
+      if (bad == 0 && out.size() == found) continue;
+      touched.push_back(static_cast<int>(s));
+      if (with_movable) touched.push_back(static_cast<int>(other));
+    }
+    return unsound;
+  }
+
+  // The floor: the lowest point of a sphere, every corner of a box or prism near the floor.
+  void floor(int slot, int id, std::vector<Contact>& out) const {
+    const auto s = static_cast<std::size_t>(slot);
+    const ShapeModel& shape = movable[s];
+    const Eigen::Vector3d p = poses[s].translation();
+    const Eigen::Vector3d down(0.0, 0.0, -1.0);
+    const double bottom = p.z() - shape.bounding_radius;
+    if (shape.corners.empty()) {
+      if (bottom < kFloorMargin)
+        out.push_back(Contact{id, kFloorId, {p.x(), p.y(), bottom}, down, std::max(0.0, -bottom)});
+      return;
+    }
+    if (bottom >= kFloorMargin) return;  // far above the floor
+    for (const Eigen::Vector3d& c : shape.corners) {
+      const Eigen::Vector3d w = poses[s].linear() * c + p;
+      if (w.z() < kFloorMargin)
+        out.push_back(Contact{id, kFloorId, w, down, std::max(0.0, -w.z())});
+    }
+  }
 
   // FCL narrow phase for one pair; appends contacts with the normal from a to b. Returns the
   // number of unsound contacts left out (see is_sound()).
@@ -114,89 +243,82 @@ struct ContactGenerator::Impl {
 };
 
 ContactGenerator::ContactGenerator(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-  impl_->request = fcl::CollisionRequestd(
-      static_cast<std::size_t>(scene.world.max_contacts_per_pair), /*enable_contact=*/true);
-  impl_->request.gjk_solver_type = fcl::GST_LIBCCD;  // FCL's own GJK/EPA gets convex depths wrong
+  Impl& m = *impl_;
+  m.request = fcl::CollisionRequestd(static_cast<std::size_t>(scene.world.max_contacts_per_pair),
+                                     /*enable_contact=*/true);
+  m.request.gjk_solver_type = fcl::GST_LIBCCD;  // FCL's own GJK/EPA gets convex depths wrong
 
-  impl_->movable.push_back(make_shape(Shape::kSphere, {}, {}, scene.robot.radius, 0.0));
+  m.movable.push_back(make_shape(Shape::kSphere, {}, {}, scene.robot.radius, 0.0));
+  std::vector<fcl::CollisionObjectd*> fixed_objects;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const BodySpec& body = scene.bodies[i];
     ShapeModel shape = make_shape(body.shape, body.polygon, body.size, body.radius, body.height);
     if (body.movable()) {
       movable_.push_back(static_cast<int>(i));
-      impl_->movable.push_back(std::move(shape));
+      m.movable.push_back(std::move(shape));
       continue;
     }
-    // A fixed body stands on the floor at its pose, forever.
+    // A fixed body stands on the floor at its pose, forever; its box is the corners' (exact).
     BodyPose pose = BodyPose::Identity();
     pose.translation() = Eigen::Vector3d(body.x, body.y, body.rest_z());
     pose.linear() =
         Eigen::AngleAxisd(body.yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    Impl::Fixed f{static_cast<int>(i), std::move(shape), pose, {}};
     const Eigen::Vector3d centre = pose.translation();
-    if (body.shape == Shape::kSphere) {
-      f.box = {centre.array() - body.radius, centre.array() + body.radius};
-    } else {
-      f.box = {Eigen::Vector3d::Constant(HUGE_VAL), Eigen::Vector3d::Constant(-HUGE_VAL)};
-      for (const auto& c : f.shape.corners) {
+    Aabb box{centre.array() - body.radius, centre.array() + body.radius};
+    if (body.shape != Shape::kSphere) {
+      box = {Eigen::Vector3d::Constant(HUGE_VAL), Eigen::Vector3d::Constant(-HUGE_VAL)};
+      for (const auto& c : shape.corners) {
         const Eigen::Vector3d w = pose.linear() * c + centre;
-        f.box.lo = f.box.lo.cwiseMin(w);
-        f.box.hi = f.box.hi.cwiseMax(w);
+        box.lo = box.lo.cwiseMin(w);
+        box.hi = box.hi.cwiseMax(w);
       }
     }
-    impl_->fixed.push_back(std::move(f));
+    auto object =
+        std::make_unique<BroadPhaseBody>(shape.geometry, static_cast<int>(m.fixed.size()));
+    object->set_box(box);
+    fixed_objects.push_back(object.get());
+    m.fixed_objects.push_back(std::move(object));
+    m.fixed.push_back(Impl::Fixed{static_cast<int>(i), std::move(shape), pose});
   }
-  impl_->boxes.resize(impl_->movable.size());
+  m.fixed_tree.registerObjects(fixed_objects);
+  m.fixed_tree.setup();
+
+  const std::size_t slots = m.movable.size();
+  m.poses.assign(slots, BodyPose::Identity());
+  m.queried.assign(slots, 0);
+  for (std::size_t s = 0; s < slots; ++s) {
+    m.movable_objects.push_back(
+        std::make_unique<BroadPhaseBody>(m.movable[s].geometry, static_cast<int>(s)));
+    m.move(static_cast<int>(s), BodyPose::Identity());
+    m.leaves.push_back(
+        m.movable_tree.insert(m.movable_objects[s]->getAABB(), m.movable_objects[s].get()));
+  }
 }
 
 ContactGenerator::~ContactGenerator() = default;
 
+void ContactGenerator::move(int slot, const BodyPose& pose) { impl_->move(slot, pose); }
+
+int ContactGenerator::collide_pairs(std::span<const int> queried, std::vector<Contact>& out,
+                                    std::vector<int>& touched) {
+  return impl_->pairs(queried, out, touched, *this);
+}
+
+void ContactGenerator::collide_floor(int slot, std::vector<Contact>& out) const {
+  impl_->floor(slot, id_of_slot(slot), out);
+}
+
 int ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const {
+  Impl& m = *impl_;  // the broad phase is scratch of this generator (see contacts.hpp)
   out.clear();
-  int unsound = 0;
-  const Impl& m = *impl_;
-  const std::size_t slots = m.movable.size();
-  // Bounding boxes of the movable bodies (a cube around the bounding sphere: cheap, and tight
-  // enough to spare FCL the pairs that are far apart). Scratch space sized once.
-  std::vector<Aabb>& box = m.boxes;
-  for (std::size_t s = 0; s < slots; ++s) {
-    const double r = m.movable[s].bounding_radius;
-    const Eigen::Vector3d centre = poses[s].translation();
-    box[s] = {centre.array() - r, centre.array() + r};
+  m.all_slots.resize(m.movable.size());
+  for (std::size_t s = 0; s < m.all_slots.size(); ++s) {
+    m.all_slots[s] = static_cast<int>(s);
+    m.move(m.all_slots[s], poses[s]);
   }
-  auto id = [&](std::size_t s) { return id_of_slot(static_cast<int>(s)); };
-
-  // Movable against fixed, then movable against movable (slot order: the robot first).
-  for (std::size_t s = 0; s < slots; ++s) {
-    for (const Impl::Fixed& f : m.fixed)
-      if (box[s].overlaps(f.box))
-        unsound +=
-            m.narrow(id(s), *m.movable[s].geometry, poses[s], f.id, *f.shape.geometry, f.pose, out);
-    for (std::size_t t = s + 1; t < slots; ++t)
-      if (box[s].overlaps(box[t]))
-        unsound += m.narrow(id(s), *m.movable[s].geometry, poses[s], id(t), *m.movable[t].geometry,
-                            poses[t], out);
-  }
-
-  // The floor: the lowest point of a sphere, every corner of a box or prism near the floor.
-  const Eigen::Vector3d down(0.0, 0.0, -1.0);
-  for (std::size_t s = 0; s < slots; ++s) {
-    const ShapeModel& shape = m.movable[s];
-    const Eigen::Vector3d p = poses[s].translation();
-    if (shape.corners.empty()) {
-      const double bottom = p.z() - shape.bounding_radius;
-      if (bottom < kFloorMargin)
-        out.push_back(
-            Contact{id(s), kFloorId, {p.x(), p.y(), bottom}, down, std::max(0.0, -bottom)});
-      continue;
-    }
-    if (box[s].lo.z() >= kFloorMargin) continue;  // far above the floor
-    for (const Eigen::Vector3d& c : shape.corners) {
-      const Eigen::Vector3d w = poses[s].linear() * c + p;
-      if (w.z() < kFloorMargin)
-        out.push_back(Contact{id(s), kFloorId, w, down, std::max(0.0, -w.z())});
-    }
-  }
+  m.all_touched.clear();
+  const int unsound = m.pairs(m.all_slots, out, m.all_touched, *this);
+  for (int s : m.all_slots) m.floor(s, id_of_slot(s), out);
   return unsound;
 }
 

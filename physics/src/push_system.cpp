@@ -88,6 +88,15 @@ bool PushPropagator::is_valid(StateView x) {
   return validator_ == nullptr || validator_->is_state_valid(x, world_.contacts());
 }
 
+bool PushPropagator::slots_within_bounds(StateView x, std::span<const int> slots) const {
+  for (int slot : slots)
+    for (int k = kBodyStateSize * slot, end = k + kBodyStateSize; k < end; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      if (!(x[i] >= space_.low(k) && x[i] <= space_.high(k))) return false;  // NaN is out
+    }
+  return true;
+}
+
 int PushPropagator::propagate_while_valid(StateView from, ControlView u, int steps,
                                           MutableStateView to, MutableStateView trajectory,
                                           const Deadline& deadline) {
@@ -95,18 +104,32 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
   const int substeps = world_.substeps();
   world_.write_state(from);
   last_stop_ = StopReason::kNone;
+  // Without a trajectory the states after each step go to two scratch states taking turns, each
+  // a full copy of the world's: both start as the state just written (as the world holds it),
+  // and a step reads back only the slots that moved in it or in the step before (the slots
+  // whose numbers the scratch state taking its turn lacks), and checks the bounds of those.
+  bool all_in_bounds = true;  // of the state as written, when only moved slots are checked
+  if (trajectory.empty()) {
+    world_.read_state(scratch_[0]);
+    scratch_[1] = scratch_[0];
+    all_in_bounds = space_.within_bounds(scratch_[0]);
+    for (std::vector<int>& moved : moved_) moved.clear();
+  }
   StateView before = from;  // the last valid state
   int valid = 0;
   for (int j = 1; j <= steps; ++j) {
     // Step 1: integrate one propagation step, one ODE step after the other while the deadline
     // has not passed; the solver must have succeeded, the step must not be degenerate, and the
     // robot must not touch fixed geometry.
+    std::vector<int>& moved = moved_[static_cast<std::size_t>(j % 2)];
+    moved.clear();
     for (int s = 0; s < substeps && last_stop_ == StopReason::kNone; ++s) {
       if (deadline.stop_now()) {
         last_stop_ = StopReason::kDeadline;
         break;
       }
       const StepResult result = world_.step(u[0], u[1]);
+      moved.insert(moved.end(), world_.moved_slots().begin(), world_.moved_slots().end());
       if (result == StepResult::kSolverFailed)
         last_stop_ = StopReason::kSolverFailed;
       else if (result != StepResult::kOk)  // stepped into, or refused, a degenerate configuration
@@ -116,13 +139,21 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
     }
     // Step 2: the state must be finite and in bounds; Step 3: the validator must accept it. The
     // state is read out of ODE once, straight into the trajectory's slot when one is asked for
-    // (the checks read it there), else into one of two scratch states taking turns.
+    // (the checks read it there), else into the scratch state taking its turn (see above).
     MutableStateView after = trajectory.empty()
                                  ? MutableStateView(scratch_[static_cast<std::size_t>(j % 2)])
                                  : trajectory.subspan(static_cast<std::size_t>(j - 1) * dim, dim);
     if (last_stop_ == StopReason::kNone) {
-      world_.read_state(after);
-      if (!space_.within_bounds(after))
+      bool in_bounds = false;
+      if (trajectory.empty()) {
+        world_.read_slots(moved_[0], after);
+        world_.read_slots(moved_[1], after);
+        in_bounds = all_in_bounds && slots_within_bounds(after, moved);
+      } else {
+        world_.read_state(after);
+        in_bounds = space_.within_bounds(after);
+      }
+      if (!in_bounds)
         last_stop_ = StopReason::kOutOfBounds;
       else if (validator_ != nullptr &&
                !validator_->is_step_valid(before, after, world_.contacts()))

@@ -3,6 +3,7 @@
 // contact joints every step, canonical quaternions. See world.hpp for the design and its traps.
 #include "physplan/physics/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -166,8 +167,13 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
     body_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = bodies_[i + 1];
     slot_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = static_cast<int>(i + 1);
   }
-  resting_.assign(bodies_.size(), 0);
-  poses_.assign(bodies_.size(), BodyPose::Identity());
+  const std::size_t slots = bodies_.size();
+  resting_.assign(slots, 0);
+  frozen_.assign(slots, 0);
+  touched_.assign(slots, 0);
+  freeze_queued_.assign(slots, 0);
+  all_slots_.resize(slots);
+  for (std::size_t s = 0; s < slots; ++s) all_slots_[s] = static_cast<int>(s);
   write_state(initial_state());
 }
 
@@ -229,14 +235,27 @@ void World::write_state(StateView x) {
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
     dBodyEnable(b);
+    frozen_[slot] = 0;
+    resting_[slot] = 0;
   }
-  collide();
+  find_contacts(all_slots_);
 }
 
 void World::read_state(MutableStateView x) const {
   for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
     Real* s = x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot;
     const dBodyID b = bodies_[slot];
+    std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
+    std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
+    std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
+    std::memcpy(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
+  }
+}
+
+void World::read_slots(std::span<const int> slots, MutableStateView x) const {
+  for (int slot : slots) {
+    Real* s = x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot;
+    const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
     std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
     std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
     std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
@@ -254,55 +273,88 @@ Real World::friction(int a, int b) const {
   return mu_[index(a) * n + index(b)];
 }
 
-void World::collide() {
-  // ODE keeps each body's pose as a position and a 3 x 4 row-major rotation; the contact layer
-  // reads the rigid transform FCL takes (contacts.hpp): one copy per body, the one conversion
-  // between the simulator and the geometry.
-  for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
-    const dReal* p = dBodyGetPosition(bodies_[slot]);
-    const dReal* r = dBodyGetRotation(bodies_[slot]);
-    poses_[slot].translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-    poses_[slot].linear() << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+void World::find_contacts(std::span<const int> queried) {
+  // Step 1: the queried slots' poses, from ODE into the broad phase (the one conversion between
+  // the simulator's pose, a position and a 3 x 4 row-major rotation, and FCL's).
+  for (int slot : queried) {
+    const dReal* p = dBodyGetPosition(bodies_[static_cast<std::size_t>(slot)]);
+    const dReal* r = dBodyGetRotation(bodies_[static_cast<std::size_t>(slot)]);
+    BodyPose pose = BodyPose::Identity();
+    pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+    pose.linear() << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    contacts_gen_.move(slot, pose);
   }
-  const int unsound = contacts_gen_.collide(poses_, contacts_);
+  // Step 2: every pair with a queried slot in it. Two resting slots that have not moved do not
+  // touch: each touched nothing but the floor when it was found resting, and neither moved since.
+  contacts_.clear();
+  touched_slots_.clear();
+  const int unsound = contacts_gen_.collide_pairs(queried, contacts_, touched_slots_);
+  for (int slot : touched_slots_) touched_[static_cast<std::size_t>(slot)] = 1;
+  // Step 3: in slot order, the queried slots and the resting ones just touched: the floor
+  // contacts, and whether the slot rests during the next step (then its floor contacts do not
+  // act and are not listed). A resting slot untouched rests on, and is not looked at.
+  visit_.assign(queried.begin(), queried.end());
+  for (int slot : touched_slots_)
+    if (resting_[static_cast<std::size_t>(slot)] != 0) visit_.push_back(slot);
+  if (visit_.size() > queried.size()) {
+    std::sort(visit_.begin(), visit_.end());
+    visit_.erase(std::unique(visit_.begin(), visit_.end()), visit_.end());
+  }
+  next_awake_.clear();
+  for (int slot : visit_) {
+    const auto s = static_cast<std::size_t>(slot);
+    const std::size_t first_floor = contacts_.size();
+    contacts_gen_.collide_floor(slot, contacts_);
+    const bool rest = scene_.world.sleep_resting_bodies && slot > 0 && touched_[s] == 0 &&
+                      contacts_.size() > first_floor && is_still(slot);
+    resting_[s] = rest ? 1 : 0;
+    if (rest) {
+      contacts_.resize(first_floor);
+      if (frozen_[s] == 0 && freeze_queued_[s] == 0) {
+        freeze_queued_[s] = 1;
+        to_freeze_.push_back(slot);
+      }
+      continue;
+    }
+    next_awake_.push_back(slot);
+    if (frozen_[s] != 0) {  // woken: ODE integrates it again from the next step
+      frozen_[s] = 0;
+      dBodyEnable(bodies_[s]);
+    }
+  }
+  for (int slot : touched_slots_) touched_[static_cast<std::size_t>(slot)] = 0;
+  awake_.swap(next_awake_);
   degenerate_ = written_degenerate_ || unsound > 0;
 }
 
-bool World::is_resting(int slot) const {
+bool World::is_still(int slot) const {
   dBodyID b = bodies_[static_cast<std::size_t>(slot)];
   const dReal* v = dBodyGetLinearVel(b);
   const dReal* w = dBodyGetAngularVel(b);
   const dReal* q = dBodyGetQuaternion(b);
   for (int k = 0; k < 3; ++k)
     if (!(std::fabs(v[k]) < kRestLinearSpeed && std::fabs(w[k]) < kRestAngularSpeed)) return false;
-  if (!(std::fabs(q[1]) < kRestTilt && std::fabs(q[2]) < kRestTilt)) return false;
-  // Touched by nothing but the floor, and standing on it.
-  const int id = contacts_gen_.id_of_slot(slot);
-  int on_floor = 0;
-  for (const Contact& c : contacts_) {
-    if (!c.involves(id)) continue;
-    if (c.b != kFloorId) return false;
-    ++on_floor;
-  }
-  return on_floor > 0;
+  return std::fabs(q[1]) < kRestTilt && std::fabs(q[2]) < kRestTilt;
 }
 
 StepResult World::step(Real fx, Real fy) {
   const WorldSpec& w = scene_.world;
+  moved_.clear();
   // Step 0: nothing ODE would abort on (see world.hpp, trap 3): the step is refused instead.
   if (degenerate_ || !std::isfinite(fx + fy)) return StepResult::kRefused;
-  // Step 1: bodies at rest sit this step out (a deterministic rule on the state: see world.hpp).
-  bool any_resting = false;
-  for (int slot = 1; slot < slot_count(); ++slot) {
-    const bool rest = w.sleep_resting_bodies && is_resting(slot);
-    resting_[static_cast<std::size_t>(slot)] = rest ? 1 : 0;
-    any_resting = any_resting || rest;
+  // Step 1: the bodies found resting and not yet frozen are frozen: exactly still, disabled in
+  // ODE until something touches them. The bodies frozen already cost nothing here.
+  for (int slot : to_freeze_) {
+    const auto s = static_cast<std::size_t>(slot);
+    freeze_queued_[s] = 0;
+    if (resting_[s] == 0 || frozen_[s] != 0) continue;
+    dBodySetLinearVel(bodies_[s], 0, 0, 0);
+    dBodySetAngularVel(bodies_[s], 0, 0, 0);
+    dBodyDisable(bodies_[s]);
+    frozen_[s] = 1;
+    moved_.push_back(slot);
   }
-  auto resting_id = [&](int who) {  // is participant `who` a resting body?
-    if (!any_resting || who < 0) return false;
-    const int slot = slot_of_scene_body_[static_cast<std::size_t>(who)];
-    return slot > 0 && resting_[static_cast<std::size_t>(slot)] != 0;
-  };
+  to_freeze_.clear();
 
   // Step 2: one contact joint per contact, alive for this step only. ODE's normal points into
   // the first body (moving body 1 along it separates the pair): ours points from a to b, so it
@@ -311,7 +363,6 @@ StepResult World::step(Real fx, Real fy) {
     return who == kRobotId ? bodies_[0] : who == kFloorId ? nullptr : body_of_scene_body_[who];
   };
   for (const Contact& c : contacts_) {
-    if (resting_id(c.a)) continue;  // only floor contacts: see is_resting()
     dContact joint;
     std::memset(&joint, 0, sizeof(joint));
     joint.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -327,16 +378,8 @@ StepResult World::step(Real fx, Real fy) {
     dJointAttach(j, body_of(c.a), body_of(c.b));
   }
 
-  // Step 3: the robot's force, the solver (resting bodies disabled, exactly still), canonical
-  // quaternions, and the contacts at the new configuration.
+  // Step 3: the robot's force, the solver (frozen bodies are disabled: ODE skips them).
   dBodyAddForce(bodies_[0], fx, fy, 0.0);
-  for (int slot = 1; any_resting && slot < slot_count(); ++slot)
-    if (resting_[static_cast<std::size_t>(slot)]) {
-      dBodyID b = bodies_[static_cast<std::size_t>(slot)];
-      dBodySetLinearVel(b, 0, 0, 0);
-      dBodySetAngularVel(b, 0, 0, 0);
-      dBodyDisable(b);
-    }
   lcp_failed_this_step = false;  // world.hpp, trap 4
   if (w.solver == Solver::kStep) {
     dWorldStep(world_, w.ode_step);
@@ -346,11 +389,16 @@ StepResult World::step(Real fx, Real fy) {
   }
   const bool solver_failed = lcp_failed_this_step;
   dJointGroupEmpty(contact_group_);
-  for (int slot = 1; any_resting && slot < slot_count(); ++slot)
-    if (resting_[static_cast<std::size_t>(slot)])
-      dBodyEnable(bodies_[static_cast<std::size_t>(slot)]);
-  for (dBodyID b : bodies_) set_canonical_quaternion(b, dBodyGetQuaternion(b));
-  collide();
+
+  // Step 4: canonical quaternions and the contacts at the new configuration, for the bodies that
+  // moved (the awake ones); then who rests during the next step.
+  for (int slot : awake_) {
+    dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+    set_canonical_quaternion(b, dBodyGetQuaternion(b));
+    moved_.push_back(slot);
+  }
+  stepped_.assign(awake_.begin(), awake_.end());
+  find_contacts(stepped_);
   if (solver_failed) return StepResult::kSolverFailed;
   return degenerate_ ? StepResult::kDegenerate
                      : StepResult::kOk;  // degenerate: the next is refused

@@ -63,7 +63,7 @@ TEST(Contacts, NormalsPointFromTheFirstParticipantToTheSecond) {
 }
 
 TEST(Contacts, CubeRestsFlatOnTheFloor) {
-  pp::World w(room_with_cube(0, 0));
+  pp::World w(room_with_cube(0, 0, "", "sleep_resting_bodies: false, "));  // ODE's own rest
   for (int i = 0; i < 200; ++i) {
     w.step(0.0, 0.0);
     ASSERT_EQ(floor_contacts(w, 4), 4) << "step " << i;
@@ -90,8 +90,10 @@ TEST(Contacts, CubeSlidesWithoutTippingAndFrictionStopsIt) {
     w.read_state(x);
     max_tilt = std::max(
         {max_tilt, std::fabs(x[kCube + pp::kQuat + 1]), std::fabs(x[kCube + pp::kQuat + 2])});
-    ASSERT_EQ(floor_contacts(w, 4), 4) << "step " << i;
+    // Four corners on the floor; once it rests, its floor contacts do not act (not listed).
+    ASSERT_EQ(floor_contacts(w, 4), w.resting(1) ? 0 : 4) << "step " << i;
   }
+  EXPECT_TRUE(w.resting(1));  // stopped, it sleeps
   EXPECT_LT(max_tilt, 1e-6);
   EXPECT_NEAR(x[kCube + pp::kLinVel], 0.0, 1e-6);  // stopped
   // Coulomb friction decelerates by mu g: it stops after v0^2 / (2 mu g) (34 units), give or

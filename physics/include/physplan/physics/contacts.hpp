@@ -5,8 +5,12 @@
 // for the next step, and the propagator hands the same list to the validity rules.
 //
 // Who finds what:
-//   - FCL finds contacts between shapes (sphere, box, convex prism/polygon), after a cheap
-//     bounding-box test per pair. Fixed bodies are FCL objects with a constant pose.
+//   - FCL finds contacts between shapes (sphere, box, convex prism/polygon). Which pairs it is
+//     asked about is FCL's broad phase: every body has a bounding box (for a movable body the
+//     cube around its bounding sphere), the fixed bodies' boxes sit in one dynamic AABB tree
+//     built once, the movable bodies' in another, updated body by body as they move; only pairs
+//     whose boxes overlap reach the narrow phase. A query costs about log N per body queried,
+//     so a world that asks only about the bodies in motion pays for those (World::step).
 //   - The floor (z = 0) is handled here, not by FCL: FCL's box-halfspace test returns a single
 //     point, and a cube resting on one point tips and spins. Instead every corner of a box or
 //     prism below kFloorMargin is a contact, so a cube resting flat has its 4 bottom corners in
@@ -77,7 +81,21 @@ class ContactGenerator {
   // Returns how many contacts FCL reported without a finite point and depth and a unit normal
   // (libccd gives a zero normal when two shapes touch exactly): they are left out of `out`, and
   // the world refuses to step a configuration that has any (ODE would abort on them).
+  // Not thread-safe (the broad phase is the generator's own): one generator per world.
   int collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const;
+
+  // collide() in parts, for a world where most bodies stay where they are: collide() is move()
+  // of every slot, collide_pairs() of all slots, then collide_floor() of each slot in order.
+  //   move(slot, pose): the slot's pose, and its box in the broad phase (a few tree nodes).
+  //   collide_pairs(queried, out, touched): appends the contacts of every pair with at least one
+  //     slot in `queried` (ascending), in collide()'s order; appends to `touched` both slots
+  //     (movable participants only) of every such pair that touches, soundly or not. Pairs of
+  //     two slots outside `queried` are not looked at. Returns the unsound contacts left out.
+  //   collide_floor(slot, out): appends the slot's floor contacts.
+  void move(int slot, const BodyPose& pose);
+  int collide_pairs(std::span<const int> queried, std::vector<Contact>& out,
+                    std::vector<int>& touched);
+  void collide_floor(int slot, std::vector<Contact>& out) const;
 
  private:
   struct Impl;  // the FCL objects, hidden so that FCL stays a private dependency

@@ -93,6 +93,7 @@ class PushPropagator final : public Propagator {
 
  private:
   bool robot_touches_fixed() const;
+  bool slots_within_bounds(StateView x, std::span<const int> slots) const;
 
   World world_;
   const StateSpace& space_;
@@ -100,6 +101,7 @@ class PushPropagator final : public Propagator {
   Real step_size_;
   std::vector<char> is_fixed_;                // per scene body
   std::array<std::vector<Real>, 2> scratch_;  // states after a step, taking turns (no trajectory)
+  std::array<std::vector<int>, 2> moved_;     // the slots each scratch state's step moved
   StopReason last_stop_ = StopReason::kNone;
   std::array<std::int64_t, kCountedStopReasons> stops_{};
 };

@@ -91,29 +91,46 @@ class World {
   // The state of the scene file: everything at rest on the floor at its pose, canonical.
   std::vector<Real> initial_state();
   // Sets every body's position, orientation, velocities (orientation made canonical; forces
-  // cleared), then finds the contacts at that configuration. A body whose numbers are not all
-  // finite, or whose quaternion cannot be normalised, is put at rest at the origin instead (ODE
-  // would abort on it) and the world is degenerate until the next write_state.
+  // cleared), then finds the contacts at that configuration, and who rests (see step()). A body
+  // whose numbers are not all finite, or whose quaternion cannot be normalised, is put at rest
+  // at the origin instead (ODE would abort on it) and the world is degenerate until the next
+  // write_state.
   void write_state(StateView x);
   // Reads the full state back.
   void read_state(MutableStateView x) const;
+  // Reads the given slots' 13 numbers back into their places in x; the rest of x is left alone.
+  void read_slots(std::span<const int> slots, MutableStateView x) const;
   // One ODE step of scene.world.ode_step seconds: the force (fx, fy, 0) on the robot's centre,
   // one contact joint per contact in contacts(), the solver, canonical quaternions; then the
   // contacts at the new configuration. Returns what happened (StepResult).
   //
-  // Resting bodies sit the step out (when scene.world.sleep_resting_bodies): a movable body
-  // (not the robot) slower than 1e-3 units/s and 1e-3 rad/s, upright, touched by nothing but the
-  // floor, stays exactly where it is with zero velocity, and ODE does not solve its floor
-  // contacts. Left to ODE it would creep by less than a micro-unit a step (its contacts are
-  // springs); frozen, it costs nothing, so a step's price is that of the bodies in motion. The
-  // rule reads only the state, so it keeps propagation deterministic and "write the state, step"
-  // a function of the state.
+  // Resting bodies sleep (when scene.world.sleep_resting_bodies). A movable body (not the
+  // robot) *rests* at a configuration when it is slower than 1e-3 units/s and 1e-3 rad/s,
+  // upright, stands on the floor, and touches nothing else (no contact with the robot, a fixed
+  // body or a movable body, sound or not). A body that rests at the start of a step sits that
+  // step out: its velocities are set to exactly zero, ODE does not integrate it (disabled) nor
+  // solve its floor contacts. Left to ODE it would creep by less than a micro-unit a step (its
+  // contacts are springs); frozen, it costs nothing. It stays frozen, step after step, until
+  // something touches it: when a contact with it appears at the configuration a step (or a
+  // state write) ends in, it is awake for the next step, and so is whatever then touches it
+  // (waking spreads one contact a step, as motion does). The rule reads only the state and the
+  // contacts at it, so propagation stays deterministic and "write the state, step" a function
+  // of the state. What a sleeping body costs a step: nothing of FCL (pairs of two resting bodies
+  // are never queried: neither moved since each was found touching nothing), nothing of ODE
+  // but a skipped list entry, no state write.
   //
   // A degenerate world (see degenerate()), or a force that is not finite, is not given to ODE:
   // the step is refused (StepResult::kRefused) and the world stays as it is.
   StepResult step(Real fx, Real fy);
-  // The contacts at the current configuration (they act during the next step).
+  // The contacts at the current configuration that act during the next step: every contact of
+  // a body awake; a resting body's floor contacts do not act (it sits the step out) and are not
+  // listed. A resting body has no other contacts.
   std::span<const Contact> contacts() const { return contacts_; }
+  // The slots whose 13 numbers the last step() changed (those integrated and those just frozen),
+  // in no particular order; empty after a refused step.
+  std::span<const int> moved_slots() const { return moved_; }
+  // The slots awake at the current configuration, ascending: those the next step integrates.
+  std::span<const int> awake_slots() const { return awake_; }
 
   // Kinetic plus potential energy of every movable body (J in the scene's units).
   Real energy() const;
@@ -122,15 +139,20 @@ class World {
   // finite point and depth and a unit normal (it is left out of contacts()), or write_state was
   // given a body it could not write. Such input would make ODE abort the process.
   bool degenerate() const { return degenerate_; }
-  // Whether slot's body sat out the last step, at rest (see step()).
-  bool was_resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
+  // Whether slot's body rests at the current configuration: it sits out the next step.
+  bool resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
+  // Whether slot's body is frozen: it sat out the last step and has not been touched or
+  // written since.
+  bool was_resting(int slot) const { return frozen_[static_cast<std::size_t>(slot)] != 0; }
 
   dWorldID ode_world() const { return world_; }
   dBodyID ode_body(int slot) const { return bodies_[static_cast<std::size_t>(slot)]; }
 
  private:
-  void collide();
-  bool is_resting(int slot) const;
+  // The contacts and who rests, after the `queried` slots (ascending) moved or were written
+  // (see step()).
+  void find_contacts(std::span<const int> queried);
+  bool is_still(int slot) const;  // slow and upright (the rest of the rule is contacts)
   Real friction(int a, int b) const;
   static void set_canonical_quaternion(dBodyID body, const dReal* q);
 
@@ -142,13 +164,19 @@ class World {
   std::vector<dBodyID> bodies_;              // per slot
   std::vector<dBodyID> body_of_scene_body_;  // per scene body; null for fixed ones
   std::vector<int> slot_of_scene_body_;      // per scene body; -1 for fixed ones
-  std::vector<char> resting_;                // per slot, during step()
-  bool degenerate_ = false;                  // see degenerate()
-  bool written_degenerate_ = false;          // write_state could not write some body
+  // Sleeping (see step()), per slot: rests at the current configuration; frozen (disabled in
+  // ODE, velocities zero); queued to be frozen at the next step.
+  std::vector<char> resting_, frozen_, freeze_queued_;
+  std::vector<int> awake_, to_freeze_, moved_;  // see awake_slots(), step(), moved_slots()
+  std::vector<int> all_slots_;                  // 0, 1, ..., slot_count() - 1
+  // Scratch of find_contacts() and step().
+  std::vector<char> touched_;
+  std::vector<int> touched_slots_, visit_, next_awake_, stepped_;
+  bool degenerate_ = false;          // see degenerate()
+  bool written_degenerate_ = false;  // write_state could not write some body
   int substeps_ = 1;
   std::vector<Real> mu_;  // Coulomb mu per pair of participants (see friction())
   std::vector<Contact> contacts_;
-  std::vector<BodyPose> poses_;  // scratch of collide()
 };
 
 }  // namespace physplan::physics
