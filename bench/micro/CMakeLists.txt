@@ -26,7 +26,7 @@ physplan_set_warnings(physplan-micro)
 # push-world benchmarks (bm_physics, bm_ode_state, bm_contacts, bm_rules).
 if(TARGET physplan_physics)
   target_sources(physplan-micro PRIVATE bm_physics.cpp bm_support.cpp bm_ode_state.cpp
-                                        bm_contacts.cpp)
+                                        bm_contacts.cpp bm_clutter.cpp)
   target_link_libraries(physplan-micro PRIVATE physplan::physics)
   target_compile_definitions(physplan-micro PRIVATE
     PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../scenes")

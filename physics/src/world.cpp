@@ -8,7 +8,9 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <mutex>
+#include <numeric>
 
 namespace physplan::physics {
 
@@ -172,8 +174,8 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   frozen_.assign(slots, 0);
   touched_.assign(slots, 0);
   freeze_queued_.assign(slots, 0);
-  all_slots_.resize(slots);
-  for (std::size_t s = 0; s < slots; ++s) all_slots_[s] = static_cast<int>(s);
+  awake_.resize(slots);  // nothing found resting yet: the first write queries every slot
+  std::iota(awake_.begin(), awake_.end(), 0);
   write_state(initial_state());
 }
 
@@ -218,16 +220,33 @@ void World::set_canonical_quaternion(dBodyID body, const dReal* q) {
   }
 }
 
+bool World::holds(int slot, const Real* s) const {
+  // The bits, not the values (-0.0 != 0.0, and a NaN never equals itself).
+  // NOLINTBEGIN(bugprone-suspicious-memory-comparison)
+  const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+  return std::memcmp(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real)) == 0 &&
+         std::memcmp(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real)) == 0 &&
+         std::memcmp(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real)) == 0 &&
+         std::memcmp(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real)) == 0;
+  // NOLINTEND(bugprone-suspicious-memory-comparison)
+}
+
 void World::write_state(StateView x) {
+  // Step 1: write the slots whose numbers differ from the world's own, bit for bit (a planner
+  // continuing from the node it just produced changes few). A slot left alone is exactly as a
+  // write would leave it: its numbers, zero forces (ODE clears them after each step, and step()
+  // adds none to a body it refuses), and its pose in the broad phase.
   written_degenerate_ = false;
+  written_.clear();
   for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
     const Real* s = x.data() + kBodyStateSize * slot;
-    dBodyID b = bodies_[slot];
     if (!is_writable(s)) {  // at rest at the origin: harmless to ODE and FCL, never stepped
       static constexpr Real kAtRest[kBodyStateSize] = {0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
       s = kAtRest;
       written_degenerate_ = true;
     }
+    if (holds(static_cast<int>(slot), s)) continue;
+    dBodyID b = bodies_[slot];
     dBodySetPosition(b, s[kPos], s[kPos + 1], s[kPos + 2]);
     set_canonical_quaternion(b, s + kQuat);
     dBodySetLinearVel(b, s[kLinVel], s[kLinVel + 1], s[kLinVel + 2]);
@@ -237,8 +256,15 @@ void World::write_state(StateView x) {
     dBodyEnable(b);
     frozen_[slot] = 0;
     resting_[slot] = 0;
+    written_.push_back(static_cast<int>(slot));
   }
-  find_contacts(all_slots_);
+  // Step 2: the contacts and who rests, querying the slots written and those awake: a slot
+  // neither written nor awake rests where it rested, and touches nothing unless a queried
+  // slot touches it (see step()).
+  queried_.clear();
+  std::set_union(written_.begin(), written_.end(), awake_.begin(), awake_.end(),
+                 std::back_inserter(queried_));
+  find_contacts(queried_);
 }
 
 void World::read_state(MutableStateView x) const {

@@ -5,6 +5,7 @@
 // with bodies asleep: the same stored state and control give the same bits in a fresh world, in
 // one go or split, with or without a trajectory.
 #include <cstring>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -195,4 +196,79 @@ TEST(Sleep, ReplayIsExactWithSleepingBodies) {
       }
   }
   EXPECT_GT(woke, 0);  // the test saw bodies wake
+}
+
+namespace {
+
+bool same_contacts(std::span<const pp::Contact> a, std::span<const pp::Contact> b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (!(a[k].a == b[k].a && a[k].b == b[k].b && a[k].depth == b[k].depth &&
+          a[k].position == b[k].position && a[k].normal == b[k].normal))
+      return false;
+  return true;
+}
+
+// What the world is, as far as the next step can tell: the state, the forces, the contacts and
+// who rests.
+void expect_same_world(const pp::World& a, const pp::World& b, int at) {
+  std::vector<Real> xa(static_cast<std::size_t>(a.state_dimension())), xb(xa.size());
+  a.read_state(xa);
+  b.read_state(xb);
+  EXPECT_TRUE(same_bits(xa.data(), xb.data(), xa.size())) << "propagation " << at;
+  EXPECT_TRUE(same_contacts(a.contacts(), b.contacts())) << "propagation " << at;
+  for (int s = 0; s < a.slot_count(); ++s) {
+    EXPECT_EQ(a.resting(s), b.resting(s)) << "propagation " << at << " slot " << s;
+    for (dBodyID body : {a.ode_body(s), b.ode_body(s)})
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(dBodyGetForce(body)[k], 0.0) << "propagation " << at << " slot " << s;
+        EXPECT_EQ(dBodyGetTorque(body)[k], 0.0) << "propagation " << at << " slot " << s;
+      }
+  }
+}
+
+}  // namespace
+
+TEST(Sleep, WritingOnlyWhatChangedEqualsWritingEverything) {
+  // Planner-like sequences on clutter-20: each propagation from the state the last one ended in
+  // (most bodies then hold their numbers and are not written) or from a random earlier node.
+  // `skipping` writes as it always does; `reference` is first given a state that differs from
+  // the next in every slot, so that the write that follows writes every body. After each write
+  // both worlds are the same, and so are the propagations (every step, bit for bit).
+  const pp::Scene scene = pp::load_scene(kScenes + "/clutter/clutter-20.yaml");
+  pp::PushSystem skipping(scene), reference(scene);
+  physplan::Rng rng(kSeed + 2);
+  const physplan::Problem problem = skipping.problem();
+  const std::size_t dim = skipping.start().size();
+  std::vector<std::vector<Real>> nodes = {skipping.start()};
+  std::vector<Real> u(2), to(dim), to_ref(dim);
+  int continued = 0;
+  for (int i = 0; i < 60; ++i) {
+    const bool go_on = i > 0 && rng.uniform01() < 0.6;
+    const std::vector<Real> from =
+        go_on ? nodes.back() : nodes[rng.uniform_int(0, nodes.size() - 1)];
+    continued += go_on ? 1 : 0;
+    problem.control_space->sample_uniform(rng, u);
+    const int steps = static_cast<int>(rng.uniform_int(5, 30));
+
+    std::vector<Real> everything_moved = from;
+    for (std::size_t k = 0; k < dim; k += kDim) everything_moved[k] += 1.0;
+    reference.world().write_state(everything_moved);
+    reference.world().write_state(from);
+    skipping.world().write_state(from);
+    expect_same_world(skipping.world(), reference.world(), i);
+
+    std::vector<Real> trajectory(static_cast<std::size_t>(steps) * dim), trajectory_ref(trajectory);
+    const int k = skipping.propagator().propagate_while_valid(from, u, steps, to, trajectory);
+    ASSERT_EQ(reference.propagator().propagate_while_valid(from, u, steps, to_ref, trajectory_ref),
+              k)
+        << "propagation " << i;
+    EXPECT_TRUE(same_bits(to.data(), to_ref.data(), dim)) << "propagation " << i;
+    EXPECT_TRUE(
+        same_bits(trajectory.data(), trajectory_ref.data(), static_cast<std::size_t>(k) * dim))
+        << "propagation " << i;
+    expect_same_world(skipping.world(), reference.world(), i);
+    if (k > 0) nodes.push_back(to);
+  }
+  EXPECT_GT(continued, 20);
 }

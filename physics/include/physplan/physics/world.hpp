@@ -91,7 +91,10 @@ class World {
   // The state of the scene file: everything at rest on the floor at its pose, canonical.
   std::vector<Real> initial_state();
   // Sets every body's position, orientation, velocities (orientation made canonical; forces
-  // cleared), then finds the contacts at that configuration, and who rests (see step()). A body
+  // cleared), then finds the contacts at that configuration, and who rests (see step()). Only
+  // the bodies whose 13 numbers differ, bit for bit, from the world's own are written, and only
+  // they and the bodies awake are queried for contacts: afterwards the world is exactly what a
+  // write of every body would make it (numbers, forces, contacts, who rests). A body
   // whose numbers are not all finite, or whose quaternion cannot be normalised, is put at rest
   // at the origin instead (ODE would abort on it) and the world is degenerate until the next
   // write_state.
@@ -152,7 +155,8 @@ class World {
   // The contacts and who rests, after the `queried` slots (ascending) moved or were written
   // (see step()).
   void find_contacts(std::span<const int> queried);
-  bool is_still(int slot) const;  // slow and upright (the rest of the rule is contacts)
+  bool is_still(int slot) const;              // slow and upright (the rest of the rule is contacts)
+  bool holds(int slot, const Real* s) const;  // the slot's 13 numbers are s's, bit for bit
   Real friction(int a, int b) const;
   static void set_canonical_quaternion(dBodyID body, const dReal* q);
 
@@ -168,10 +172,9 @@ class World {
   // ODE, velocities zero); queued to be frozen at the next step.
   std::vector<char> resting_, frozen_, freeze_queued_;
   std::vector<int> awake_, to_freeze_, moved_;  // see awake_slots(), step(), moved_slots()
-  std::vector<int> all_slots_;                  // 0, 1, ..., slot_count() - 1
   // Scratch of find_contacts() and step().
   std::vector<char> touched_;
-  std::vector<int> touched_slots_, visit_, next_awake_, stepped_;
+  std::vector<int> touched_slots_, visit_, next_awake_, stepped_, written_, queried_;
   bool degenerate_ = false;          // see degenerate()
   bool written_degenerate_ = false;  // write_state could not write some body
   int substeps_ = 1;
