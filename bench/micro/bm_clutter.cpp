@@ -28,7 +28,6 @@
 #include "bm_support.hpp"
 #include "physplan/physics/push_system.hpp"
 #include "physplan/physics/scene_generator.hpp"
-#include "physplan/rng.hpp"
 
 namespace pp = physplan::physics;
 using physplan::Real;
@@ -68,32 +67,17 @@ const std::vector<Propagation>& clutter_workload(int n, int propagations) {
   if (it != cache.end()) return it->second;
   pp::PushSystem system(clutter_scene(n));
   pp::World& world = system.world();
-  physplan::Rng rng(kWorkloadSeed);
-  const std::size_t dim = system.start().size();
-  std::vector<Real> nodes = system.start(), to(dim);
-  std::vector<Propagation> work;
-  while (static_cast<int>(work.size()) < propagations) {
-    const auto count = static_cast<std::int64_t>(nodes.size() / dim);
-    const auto pick = static_cast<std::size_t>(rng.uniform_int(0, count - 1));
-    Propagation p;
-    p.from.assign(nodes.begin() + static_cast<long>(pick * dim),
-                  nodes.begin() + static_cast<long>((pick + 1) * dim));
-    p.u[0] = rng.uniform(-10.0, 10.0);
-    p.u[1] = rng.uniform(-10.0, 10.0);
-    p.steps = static_cast<int>(rng.uniform_int(10, 50));
+  auto few_move = [&world](const Propagation& p) {
     world.write_state(p.from);
-    bool few_move = true;
-    for (int k = 0; k < p.steps && few_move; ++k) {
+    for (int k = 0; k < p.steps; ++k) {
       if (world.step(p.u[0], p.u[1]) != pp::StepResult::kOk) break;
-      few_move = static_cast<int>(world.awake_slots().size()) <= kMaxMoving + 1;
+      if (static_cast<int>(world.awake_slots().size()) > kMaxMoving + 1) return false;
     }
-    if (!few_move) continue;
-    const int k = system.propagator().propagate_while_valid(p.from, {p.u, 2}, p.steps, to);
-    p.computed = k + (k < p.steps ? 1 : 0);
-    if (k > 0) nodes.insert(nodes.end(), to.begin(), to.end());
-    work.push_back(std::move(p));
-  }
-  return cache.emplace(key, std::move(work)).first->second;
+    return true;
+  };
+  return cache
+      .emplace(key, physplan::bench::grow_workload(system, propagations, kWorkloadSeed, few_move))
+      .first->second;
 }
 
 int propagations_for(int n, bool sleep) {

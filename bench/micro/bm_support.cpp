@@ -21,13 +21,13 @@ pp::Scene paper_scene(const std::string& name) {
   return pp::load_scene(std::string(PHYSPLAN_SCENES_DIR) + "/" + name + ".yaml");
 }
 
-std::vector<Propagation> grow_workload(pp::PushSystem& system, int propagations,
-                                       std::uint64_t seed) {
+std::vector<Propagation> grow_workload(pp::PushSystem& system, int propagations, std::uint64_t seed,
+                                       const std::function<bool(const Propagation&)>& keep) {
   physplan::Rng rng(seed);
   const std::size_t dim = system.start().size();
   std::vector<Real> nodes = system.start(), to(dim);
   std::vector<Propagation> work;
-  for (int i = 0; i < propagations; ++i) {
+  while (static_cast<int>(work.size()) < propagations) {
     const auto n = static_cast<std::int64_t>(nodes.size() / dim);
     const auto pick = static_cast<std::size_t>(rng.uniform_int(0, n - 1));
     Propagation p;
@@ -36,6 +36,7 @@ std::vector<Propagation> grow_workload(pp::PushSystem& system, int propagations,
     p.u[0] = rng.uniform(-10.0, 10.0);
     p.u[1] = rng.uniform(-10.0, 10.0);
     p.steps = static_cast<int>(rng.uniform_int(10, 50));
+    if (keep && !keep(p)) continue;
     const int k = system.propagator().propagate_while_valid(p.from, {p.u, 2}, p.steps, to);
     p.computed = k + (k < p.steps ? 1 : 0);
     if (k > 0) nodes.insert(nodes.end(), to.begin(), to.end());

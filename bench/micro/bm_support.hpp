@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,11 @@ struct Propagation {
 
 // A planner-like workload: grow a random tree with `system`'s propagator (and whatever
 // validator is plugged into it), `propagations` times a random node, a random control in
-// [-10, 10] N, 10 to 50 steps, and remember every propagation.
+// [-10, 10] N, 10 to 50 steps, and remember every propagation. With `keep`, a propagation
+// drawn (its from, u and steps) joins the workload, and its end the tree, only if keep says so.
 std::vector<Propagation> grow_workload(physics::PushSystem& system, int propagations,
-                                       std::uint64_t seed);
+                                       std::uint64_t seed,
+                                       const std::function<bool(const Propagation&)>& keep = {});
 // The standard workload of a paper scene, computed once: 2000 propagations, seed 7, physics'
 // own checks only.
 const std::vector<Propagation>& workload(const std::string& scene);
