@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // physplan-bench's runner: seeds from identities, every run on disk as it finishes, --resume
 // neither loses nor repeats runs, shards partition the jobs and merge joins them, bad settings
-// stop before any work. Real runs, kept small: paper_a, RRT, a few runs of a 20 s limit.
+// stop before any work. Real runs, kept small: paper_a, KPIECE (quick to solve, also under
+// AddressSanitizer, so that no run meets its 20 s limit and every record is repeatable).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
-#include "runner.hpp"
+#include "physplan/bench/runner.hpp"
 
 namespace physplan::bench {
 namespace {
@@ -19,7 +21,7 @@ namespace fs = std::filesystem;
 Config small_config(const std::string& out, int runs) {
   Config c;
   c.scenes = {resolve_scene("paper_a")};
-  c.planners = {"rrt"};
+  c.planners = {"kpiece"};
   c.runs = runs;
   c.time_limit = 20.0;
   c.seed = 3;
@@ -122,6 +124,53 @@ TEST(Runner, ShardsPartitionTheJobsAndMergeJoinsThem) {
   EXPECT_TRUE(fs::exists(fs::path(merged) / "paper_a.log"));
 }
 
+// The same seed gives the same record however the runs are split: all in one benchmark, in two
+// shards, or interrupted and resumed. Every non-timing field, the counters included (SyCLoP's
+// once depended on which runs had shared its process).
+TEST(Runner, SameSeedSameRecordWholeShardedOrResumed) {
+  std::ostringstream quiet;
+  Config whole = small_config("split_whole", 2);
+  whole.planners = {"syclop-est", "kpiece"};
+  EXPECT_EQ(run_benchmark(whole, false, quiet), 4);
+  std::map<std::string, nlohmann::json> expected;
+  for (const RunRecord& r : records_of(whole)) expected[run_key(r)] = without_timing(r);
+  ASSERT_EQ(expected.size(), 4u);
+  const auto check_same = [&](const std::vector<RunRecord>& records, const std::string& how) {
+    std::set<std::string> seen;
+    for (const RunRecord& r : records) {
+      EXPECT_TRUE(seen.insert(run_key(r)).second) << how << ": " << run_key(r) << " twice";
+      ASSERT_TRUE(expected.count(run_key(r))) << how << ": " << run_key(r);
+      EXPECT_EQ(without_timing(r), expected.at(run_key(r))) << how << ": " << run_key(r);
+    }
+    EXPECT_EQ(seen.size(), expected.size()) << how;
+  };
+
+  std::vector<RunRecord> sharded;
+  for (int k = 1; k <= 2; ++k) {
+    Config shard = whole;
+    shard.out_dir = small_config("split_shard" + std::to_string(k), 2).out_dir;
+    shard.shard_index = k;
+    shard.shard_count = 2;
+    run_benchmark(shard, false, quiet);
+    for (const RunRecord& r : records_of(shard)) sharded.push_back(r);
+  }
+  check_same(sharded, "--shard K/2");
+
+  // Interrupted after the first two runs had finished, then resumed by another process.
+  Config resumed = whole;
+  resumed.out_dir = small_config("split_resumed", 2).out_dir;
+  fs::create_directories(resumed.out_dir);
+  fs::copy_file(fs::path(whole.out_dir) / "config.json", fs::path(resumed.out_dir) / "config.json");
+  {
+    std::ifstream in(fs::path(whole.out_dir) / "results.jsonl");
+    std::ofstream out(fs::path(resumed.out_dir) / "results.jsonl");
+    std::string line;
+    for (int i = 0; i < 2 && std::getline(in, line); ++i) out << line << "\n";
+  }
+  EXPECT_EQ(run_benchmark(resumed, true, quiet), 2);
+  check_same(records_of(resumed), "interrupted, then --resume");
+}
+
 TEST(Runner, BadSettingsStopBeforeAnyWorkNamingTheFlag) {
   const auto message = [](const Config& c) -> std::string {
     try {
@@ -160,26 +209,18 @@ TEST(Runner, EverySuccessReplaysUnderTheRules) {
   }
 }
 
-// A record without its timings: what must be the same run for run, bit for bit.
-nlohmann::json untimed(const RunRecord& r) {
-  nlohmann::json j = to_json(r);
-  for (const char* timing : {"time", "propagate_seconds", "other_seconds", "wall_seconds"})
-    j.erase(timing);
-  return j;
-}
-
 TEST(Runner, ARunsRecordIsTheSameWhateverRanBeforeIt) {
   Config c = small_config("history", 1);
   c.planners = {"syclop-rrt", "syclop-est"};
-  const physics::Scene scene = physics::load_scene(c.scenes[0].file);
-  const SharedEstimates shared = shared_estimates(c, scene);
+  const PreparedScene scene = prepare_scenes(c)[0];
   const Job job{.scene = 0, .planner = "syclop-est", .run = 0, .seed = 5};
-  const nlohmann::json alone = untimed(run_one(c, scene, job, shared));
+  const nlohmann::json alone = without_timing(run_one(c, scene, job).record);
   EXPECT_GT(alone["steps_checked"].get<std::int64_t>(), 0);
-  run_one(c, scene, {.scene = 0, .planner = "syclop-rrt", .run = 1, .seed = 6}, shared);
-  EXPECT_EQ(untimed(run_one(c, scene, job, shared)), alone);
+  run_one(c, scene, {.scene = 0, .planner = "syclop-rrt", .run = 1, .seed = 6});
+  EXPECT_EQ(without_timing(run_one(c, scene, job).record), alone);
   // With estimates measured anew (as another process would): the same record.
-  EXPECT_EQ(untimed(run_one(c, scene, job, shared_estimates(c, scene))), alone);
+  const PreparedScene anew{scene.scene, shared_estimates(c, scene.scene)};
+  EXPECT_EQ(without_timing(run_one(c, anew, job).record), alone);
 }
 
 }  // namespace
