@@ -7,3 +7,9 @@ physplan_add_test(test_planner_allocations SOURCES test_no_allocation.cpp LIBS p
 # g++ 12 at -O1 (the sanitize preset) inlines the replaced operator new/delete pair and then
 # reports a false "mismatched allocation": both use malloc/free.
 target_compile_options(test_planner_allocations PRIVATE -Wno-mismatched-new-delete)
+# Assignment 01's given part against the library's EST (its own executable: it defines the
+# student's select_milestone()).
+set(physplan_coursework_01 ${PROJECT_SOURCE_DIR}/tutorials/coursework/01_est_selection)
+physplan_add_test(test_coursework_est SOURCES test_coursework_est.cpp
+  ${physplan_coursework_01}/student_est.cpp LIBS physplan::planners)
+target_include_directories(test_coursework_est PRIVATE ${physplan_coursework_01})

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The given part of StudentEst: the tree, the density grid, propagation, the goal bias and the
-// registry entry. You should not need to change anything here.
+// registry entry. You should not need to change anything here. It is the library's EST
+// (planners/src/est.cpp) written out in one file, with a simpler goal bias; a test of the library
+// (tests/planners/test_coursework_est.cpp) keeps the two growing the same tree.
 #include "student_est.hpp"
 
 #include <memory>
