@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 
+#include "physplan/hash.hpp"
+
 namespace physplan::bench {
 
 namespace {
@@ -22,12 +24,6 @@ constexpr std::array<KnownPlanner, 5> kKnownPlanners{{
 }};
 constexpr std::array<const char*, 6> kPalette{"#17becf", "#bcbd22", "#e377c2",
                                               "#7f7f7f", "#393b79", "#637939"};
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 }  // namespace
 

@@ -9,6 +9,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "physplan/hash.hpp"
+
 namespace physplan::bench {
 
 using nlohmann::json;
@@ -231,25 +233,19 @@ std::string run_key(const std::string& scene, const std::string& planner, int ru
   return scene + "/" + planner + "/" + std::to_string(run);
 }
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  return h;
-}
-
 std::string content_hash(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (!in && !in.eof()) throw std::invalid_argument(file + ": cannot read it to hash its content");
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(bytes)));
   return hex;
 }
 
 std::uint64_t run_seed(std::uint64_t base, const std::string& scene, const std::string& planner,
                        int run) {
-  const std::uint64_t h = fnv1a64(run_key(scene, planner, run));  // over the identity
-  std::uint64_t z = h ^ (base * 0x9E3779B97F4A7C15ULL);           // SplitMix64 finaliser
+  const std::uint64_t h = fnv1a(run_key(scene, planner, run));  // over the identity
+  std::uint64_t z = h ^ (base * 0x9E3779B97F4A7C15ULL);         // SplitMix64 finaliser
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);

@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "physplan/hash.hpp"
 #include "physplan/projection.hpp"
 #include "physplan/types.hpp"
 
@@ -48,9 +49,7 @@ class Grid {
  private:
   struct CoordHash {
     std::size_t operator()(const CellCoord& c) const {
-      std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the four 32-bit coordinates
-      for (std::int32_t v : c) h = (h ^ static_cast<std::uint32_t>(v)) * 1099511628211ULL;
-      return static_cast<std::size_t>(h);
+      return static_cast<std::size_t>(fnv1a(std::span<const std::int32_t>(c)));
     }
   };
   std::vector<Real> cell_sizes_;

@@ -109,8 +109,7 @@ bool same_outcome(const RunRecord& a, const RunRecord& b);
 std::string run_key(const std::string& scene, const std::string& planner, int run);
 inline std::string run_key(const RunRecord& r) { return run_key(r.scene, r.planner, r.run); }
 
-// FNV-1a (64 bits) of some bytes, and a file's content hash: that of its bytes, in hex.
-std::uint64_t fnv1a64(std::string_view bytes);
+// A file's content hash: physplan::fnv1a (hash.hpp) of its bytes, in hex.
 std::string content_hash(const std::string& file);  // throws std::invalid_argument naming it
 
 // The seed of one run: a hash of the base seed and the run's identity (SplitMix64 over FNV-1a).
