@@ -4,32 +4,32 @@
 namespace physplan::metrics {
 
 Trajectory record(const Problem& problem, const ControlPath& path, RobotLayout layout) {
-  const int dim = problem.state_space->dimension();
-  check(path.state_dimension == dim,
-        "metrics::record: the path's state dimension differs from "
-        "the problem's");
+  check(path.state_dimension == problem.state_space->dimension(),
+        "metrics::record: the path's state dimension differs from the problem's");
+  return trajectory(path, execute(problem, path.state(0), path.controls, path.steps), layout);
+}
+
+Trajectory trajectory(const ControlPath& path, const Execution& executed, RobotLayout layout) {
+  check(static_cast<int>(executed.segment_end.size()) == path.segment_count(),
+        "metrics::trajectory: the execution has " + std::to_string(executed.segment_end.size()) +
+            " segments, the path " + std::to_string(path.segment_count()));
   Trajectory t;
-  t.dt = problem.step_size();
-  std::vector<Real> current(path.states.begin(), path.states.begin() + dim), next(dim);
-  t.x.push_back(current[layout.x]);
-  t.y.push_back(current[layout.y]);
+  t.dt = executed.dt;
+  t.all_steps_valid = executed.all_steps_valid();
   t.segment_begin.push_back(0);
-  std::vector<Real> buffer;
+  for (int k = 0; k <= executed.steps(); ++k) {
+    t.x.push_back(executed.state(k)[layout.x]);
+    t.y.push_back(executed.state(k)[layout.y]);
+  }
   for (int i = 0; i < path.segment_count(); ++i) {
-    const int steps = path.steps[i];
     const ControlView u = path.control(i);
-    buffer.resize(static_cast<std::size_t>(steps) * dim);
-    const int valid = problem.propagator->propagate_while_valid(current, u, steps, next, buffer);
-    if (valid < steps) t.all_steps_valid = false;
-    for (int k = 0; k < valid; ++k) {
-      t.x.push_back(buffer[static_cast<std::size_t>(k) * dim + layout.x]);
-      t.y.push_back(buffer[static_cast<std::size_t>(k) * dim + layout.y]);
+    for (int k = t.segment_begin.back(); k < executed.segment_end[static_cast<std::size_t>(i)];
+         ++k) {
       t.fx.push_back(u[layout.fx]);
       t.fy.push_back(u[layout.fy]);
       t.segment.push_back(i);
     }
     t.segment_begin.push_back(t.steps());
-    std::swap(current, next);
   }
   return t;
 }

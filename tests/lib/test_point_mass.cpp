@@ -93,5 +93,58 @@ TEST(Replay, ReproducesAHandMadePathBitForBit) {
   EXPECT_GT(replay(problem, path).max_state_error, 0.0);
 }
 
+// execute(): every step's state, segments chained; a segment cut short by the wall ends there and
+// the next starts from where it was cut. replay() hands out the execution it checked.
+TEST(Execute, KeepsEveryStepAndGoesOnAfterAnInvalidSegment) {
+  PointMassSystem system(point_mass::narrow_passage());
+  const Problem problem = system.problem();
+  const std::vector<Real> start{4.05, 1.0, 1.0, 0.0};
+  const std::vector<Real> controls{0.0, 0.0, -10.0, 0.0};  // towards the wall, then back
+  const std::vector<int> steps{20, 2};
+  const Execution e = execute(problem, start, controls, steps);
+  ASSERT_EQ(e.first_invalid_segment, 0);
+  ASSERT_EQ(e.segment_end.size(), 2u);
+  const int cut = e.segment_end[0];
+  ASSERT_GT(cut, 0);
+  ASSERT_LT(cut, 20);
+  EXPECT_EQ(e.segment_end[1], cut + 2);
+  EXPECT_EQ(e.steps(), cut + 2);
+  EXPECT_EQ(e.dt, problem.step_size());
+
+  // The same states, step by step, as the propagator gives them.
+  std::vector<Real> x = start, next(4);
+  for (int k = 1; k <= e.steps(); ++k) {
+    const std::vector<Real> u = k <= cut ? std::vector<Real>{0.0, 0.0} : std::vector<Real>{-10, 0};
+    ASSERT_EQ(system.propagator().propagate_while_valid(x, u, 1, next), 1) << k;
+    for (int c = 0; c < 4; ++c) ASSERT_EQ(e.state(k)[c], next[c]) << k;
+    x = next;
+  }
+
+  EXPECT_THROW(execute(problem, start, std::vector<Real>{1.0}, steps), std::invalid_argument);
+  EXPECT_THROW(execute(problem, std::vector<Real>{1.0}, controls, steps), std::invalid_argument);
+}
+
+TEST(Execute, ReplayHandsOutTheExecutionItChecked) {
+  PointMassSystem system(point_mass::open_field());
+  const Problem problem = system.problem();
+  ControlPath path;
+  path.state_dimension = 4;
+  path.control_dimension = 2;
+  path.step_size = problem.step_size();
+  path.states = problem.start;
+  path.controls = {1, 1, 0.5, -0.2};
+  path.steps = {8, 6};
+  const Execution direct = execute(problem, problem.start, path.controls, path.steps);
+  path.states.insert(path.states.end(), direct.state(8).begin(), direct.state(8).end());
+  path.states.insert(path.states.end(), direct.final_state().begin(), direct.final_state().end());
+
+  Execution handed;
+  const ReplayReport report = replay(problem, path, ReplayMode::kChained, &handed);
+  EXPECT_TRUE(report.all_steps_valid);
+  EXPECT_EQ(report.max_state_error, 0.0);
+  EXPECT_EQ(handed.states, direct.states);
+  EXPECT_EQ(handed.segment_end, (std::vector<int>{8, 14}));
+}
+
 }  // namespace
 }  // namespace physplan

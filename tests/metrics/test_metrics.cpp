@@ -155,6 +155,52 @@ TEST(PathCost, ObjectivesByNameAndPowerIsNotOne) {
   }
 }
 
+// trajectory() on an execution already made is record(): the same numbers, also for a path
+// whose first segment the wall cuts short.
+TEST(Metrics, TrajectoryOfAnExecutionIsTheRecordedTrajectory) {
+  PointMassSystem system(point_mass::narrow_passage());
+  const Problem problem = system.problem();
+  ControlPath path;
+  path.state_dimension = 4;
+  path.control_dimension = 2;
+  path.step_size = problem.step_size();
+  path.states = {4.05, 1.0, 1.0, 0.0};
+  path.controls = {0.0, 0.0, -10.0, 0.5};
+  path.steps = {20, 2};
+  const Execution e = execute(problem, path.state(0), path.controls, path.steps);
+  path.states.insert(path.states.end(), e.state(e.segment_end[0]).begin(),
+                     e.state(e.segment_end[0]).end());
+  path.states.insert(path.states.end(), e.final_state().begin(), e.final_state().end());
+
+  const Trajectory a = record(problem, path);
+  const Trajectory b = trajectory(path, e);
+  EXPECT_FALSE(a.all_steps_valid);
+  EXPECT_EQ(a.all_steps_valid, b.all_steps_valid);
+  EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.fx, b.fx);
+  EXPECT_EQ(a.fy, b.fy);
+  EXPECT_EQ(a.segment, b.segment);
+  EXPECT_EQ(a.segment_begin, b.segment_begin);
+  EXPECT_EQ(action(a), action(b));
+
+  // What each holds, step by step: the executed positions, the force of the step's segment.
+  const int cut = e.segment_end[0];
+  ASSERT_EQ(b.steps(), cut + 2);
+  EXPECT_EQ(b.segment_begin, (std::vector<int>{0, cut, cut + 2}));
+  for (int k = 0; k <= b.steps(); ++k) {
+    EXPECT_EQ(b.x[static_cast<std::size_t>(k)], e.state(k)[0]) << k;
+    EXPECT_EQ(b.y[static_cast<std::size_t>(k)], e.state(k)[1]) << k;
+  }
+  for (int k = 0; k < b.steps(); ++k) {
+    const int segment = k < cut ? 0 : 1;
+    EXPECT_EQ(b.segment[static_cast<std::size_t>(k)], segment);
+    EXPECT_EQ(b.fx[static_cast<std::size_t>(k)], path.control(segment)[0]);
+    EXPECT_EQ(b.fy[static_cast<std::size_t>(k)], path.control(segment)[1]);
+  }
+}
+
 TEST(Summary, DescribesASmallSample) {
   const Statistics s = describe({3, 1, 2, 5, 4, std::nan("")});
   EXPECT_EQ(s.n, 5);

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // One run (runner.hpp's run_one): the scene's push world with the paper's rules, the planner
-// made by name and run to its limit, its path replayed from the start, its metrics, run 0's
-// picture; and what every run of a scene shares (prepare_scenes).
+// made by name and run to its limit, its path executed once from the start and checked, its
+// metrics and run 0's picture from that execution; and what every run of a scene shares
+// (prepare_scenes).
 #include <chrono>
 #include <string>
 #include <vector>
 
 #include "physplan/bench/palette.hpp"
 #include "physplan/bench/pictures.hpp"
+#include "physplan/bench/resimulation.hpp"
 #include "physplan/bench/runner.hpp"
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/metrics/metrics.hpp"
@@ -108,33 +110,41 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   r.controls = path.controls;
   r.steps = path.steps;
 
-  // Check: replay the controls from the start under the validator used for planning, then
-  // under the paper's rules (the same thing unless --no-rules).
-  const ReplayReport planned = replay(problem, path);
+  // Check: execute the controls from the start (lib's execute()), once, and check the path on
+  // that execution under the validator used for planning; the metrics and run 0's picture are
+  // made from the same execution. Only with --no-rules does a second replay check the paper's
+  // rules.
+  planning_rules.set.reset_counts();  // from here on the rules count the check's steps only
+  Execution executed;
+  const ReplayReport planned = replay(problem, path, ReplayMode::kChained, &executed);
   r.replay_reaches_goal = planned.all_steps_valid && planned.reaches_goal;
   r.replay_error = planned.max_state_error;
   if (!path.empty()) {
-    const metrics::Summary m = metrics::summarize(metrics::record(problem, path));
+    const metrics::Summary m = metrics::summarize(metrics::trajectory(path, executed));
     r.action = m.action;
     r.power = m.power;
     r.smoothness = m.smoothness;
     r.duration = m.duration;
     r.path_length = m.path_length;
   }
-  Rules checking_rules(system);
-  system.set_validator(&checking_rules.set);
-  const ReplayReport checked = replay(system.problem(), path);
-  r.rules_respected = checked.all_steps_valid;
-  if (!checked.all_steps_valid) r.broken_rule = checking_rules.set.last_rejection().rule;
+  if (config.rules) {
+    r.rules_respected = planned.all_steps_valid;
+    std::int64_t rejected = 0;
+    for (const knowledge::RuleCount& c : planning_rules.set.counts()) rejected += c.rejected;
+    if (rejected > 0) r.broken_rule = planning_rules.set.last_rejection().rule;
+  } else {
+    Rules checking_rules(system);
+    system.set_validator(&checking_rules.set);
+    const ReplayReport checked = replay(system.problem(), path);
+    r.rules_respected = checked.all_steps_valid;
+    if (!checked.all_steps_valid) r.broken_rule = checking_rules.set.last_rejection().rule;
+  }
   r.success = result.status == Status::kExact && r.replay_reaches_goal && r.rules_respected;
 
   if (!picture_file.empty()) try {
       const PictureStyle style{planner_label(job.planner) + " on " + r.scene + ", run 0",
                                planner_colour(job.planner)};
-      const Replay solution =
-          path.empty() ? Replay{}
-                       : replay(scene, path.controls, path.steps,
-                                std::vector<Real>(path.state(0).begin(), path.state(0).end()));
+      const Replay solution = path.empty() ? Replay{} : as_replay(system, executed, path.steps);
       draw_solution(scene, planner->exploration_tree(), &solution, picture_file, style);
     } catch (const std::exception& e) {
       outcome.picture_error = e.what();

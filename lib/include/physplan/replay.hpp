@@ -1,12 +1,44 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Replay: re-propagate a control path and compare with the states it claims. Every solution a
 // planner returns is checked this way (tests, the demo, the benchmark).
+//
+// execute() is the one re-simulation of a path: its controls applied one segment after the
+// other from a start state, as the robot would, every propagation step's state kept. replay()
+// checks a path on it, the metrics measure it (metrics/trajectory.hpp), the benchmark's pictures
+// draw it: one propagation serves all three.
 #pragma once
+
+#include <span>
+#include <vector>
 
 #include "physplan/control_path.hpp"
 #include "physplan/problem.hpp"
 
 namespace physplan {
+
+// A path executed: the start, then one state per propagation step taken.
+struct Execution {
+  Real dt = 0.0;  // one propagation step [s]
+  int dimension = 0;
+  std::vector<Real> states;        // (steps() + 1) * dimension, the start first
+  std::vector<int> segment_end;    // steps taken when each segment ended
+  int first_invalid_segment = -1;  // the first segment cut short by an invalid step, or -1
+
+  bool all_steps_valid() const { return first_invalid_segment < 0; }
+  int steps() const { return dimension == 0 ? 0 : static_cast<int>(states.size()) / dimension - 1; }
+  StateView state(int k) const {
+    return {states.data() + static_cast<std::size_t>(k) * dimension,
+            static_cast<std::size_t>(dimension)};
+  }
+  StateView final_state() const { return state(steps()); }
+};
+
+// Applies controls[i] (control_dimension numbers each) for steps[i] propagation steps, segment
+// after segment, from `start`. A segment cut short by an invalid step ends where it was cut and
+// the next one starts there (as a robot that cannot be stopped would go on). Throws
+// std::invalid_argument if the sizes do not fit the problem.
+Execution execute(const Problem& problem, StateView start, std::span<const Real> controls,
+                  std::span<const int> steps);
 
 enum class ReplayMode {
   kChained,     // each segment starts from the end of the replayed previous one (execution)
@@ -31,7 +63,9 @@ struct ReplayReport {
   }
 };
 
+// Replays `path` and checks it. In kChained mode, `executed` (if given) receives the execution
+// the check was made on, so that nothing needs to propagate the path a second time.
 ReplayReport replay(const Problem& problem, const ControlPath& path,
-                    ReplayMode mode = ReplayMode::kChained);
+                    ReplayMode mode = ReplayMode::kChained, Execution* executed = nullptr);
 
 }  // namespace physplan

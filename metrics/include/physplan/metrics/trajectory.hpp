@@ -9,6 +9,7 @@
 #include "physplan/control_path.hpp"
 #include "physplan/cost.hpp"
 #include "physplan/problem.hpp"
+#include "physplan/replay.hpp"
 
 namespace physplan::metrics {
 
@@ -29,7 +30,11 @@ struct Trajectory {
 using physplan::RobotLayout;
 
 // Replays `path` from its first state under `problem`'s propagator (segments chained, as the
-// robot would execute them) and records every step.
+// robot would execute them) and records every step: trajectory(path, execute(...)).
 Trajectory record(const Problem& problem, const ControlPath& path, RobotLayout layout = {});
+
+// The same from an execution of `path` already made (e.g. by the replay that checked it), so
+// the path is not propagated again.
+Trajectory trajectory(const ControlPath& path, const Execution& executed, RobotLayout layout = {});
 
 }  // namespace physplan::metrics

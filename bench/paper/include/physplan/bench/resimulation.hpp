@@ -6,7 +6,9 @@
 
 #include <vector>
 
+#include "physplan/physics/push_system.hpp"
 #include "physplan/physics/scene.hpp"
+#include "physplan/replay.hpp"
 #include "physplan/types.hpp"
 
 namespace physplan::bench {
@@ -33,10 +35,16 @@ struct Replay {
 };
 
 // Replays `controls` (fx, fy per segment) for `steps` propagation steps each, chained, from
-// `start` (empty: the scene's start). Stops at the first invalid step (then complete = false).
-// Throws std::invalid_argument if controls.size() != 2 * steps.size() or the start has the wrong
+// `start` (empty: the scene's start), in a push world of the scene without rules (lib's
+// execute()). Stops at the first invalid step (then complete = false). Throws
+// std::invalid_argument if controls.size() != 2 * steps.size() or the start has the wrong
 // dimension.
 Replay replay(const physics::Scene& scene, const std::vector<Real>& controls,
               const std::vector<int>& steps, const std::vector<Real>& start = {});
+
+// The same from an execution already made in `system` (the run's own check), up to its first
+// invalid step; `steps` are the segments' requested steps.
+Replay as_replay(const physics::PushSystem& system, Execution executed,
+                 const std::vector<int>& steps);
 
 }  // namespace physplan::bench
