@@ -37,6 +37,16 @@ Real binomial_cdf_half(int k, int n) {      // P(X <= k), X ~ Binomial(n, 1/2)
   return sum;
 }
 
+// The median's interval [x_(k+1), x_(n-k)] of sorted values for the largest k with
+// P(X <= k) <= 2.5 %; with fewer than 6 values no such k exists and the interval is the range.
+Interval median_interval_of_sorted(const std::vector<Real>& v) {
+  const int n = static_cast<int>(v.size());
+  int k = -1;
+  while (binomial_cdf_half(k + 1, n) <= 0.025) ++k;
+  if (k < 0) return {v.front(), v.back()};
+  return {v[static_cast<std::size_t>(k)], v[static_cast<std::size_t>(n - 1 - k)]};
+}
+
 Real normal_cdf(Real z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 }  // namespace
@@ -61,17 +71,18 @@ Statistics describe(std::vector<Real> values) {
   s.stddev = std::sqrt(ss / (s.n - 1));
   const Real half = t_quantile_975(s.n - 1) * s.stddev / std::sqrt(static_cast<Real>(s.n));
   s.mean_ci = {s.mean - half, s.mean + half};
-  // The median's interval [x_(k+1), x_(n-k)] for the largest k with P(X <= k) <= 2.5 %; with
-  // fewer than 6 values no such k exists and the interval is the whole range.
-  int k = -1;
-  while (binomial_cdf_half(k + 1, s.n) <= 0.025) ++k;
-  if (k < 0) {
-    s.median_ci = {s.min, s.max};
-  } else {
-    s.median_ci = {values[static_cast<std::size_t>(k)],
-                   values[static_cast<std::size_t>(s.n - 1 - k)]};
-  }
+  s.median_ci = median_interval_of_sorted(values);
   return s;
+}
+
+Median median_with_infinities(std::vector<Real> values) {
+  check(!values.empty(), "median_with_infinities: expected at least one value");
+  for (Real v : values)
+    check(!std::isnan(v) && v != -std::numeric_limits<Real>::infinity(),
+          "median_with_infinities: expected numbers or +infinity, got " + std::to_string(v));
+  std::sort(values.begin(), values.end());
+  // The mean of two middle values is infinite when the upper one is.
+  return {median_of_sorted(values), median_interval_of_sorted(values)};
 }
 
 Real quantile(std::vector<Real> values, Real q) {

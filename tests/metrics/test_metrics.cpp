@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -174,6 +175,23 @@ TEST(Summary, MedianIntervalFromOrderStatistics) {
   // n = 10: k = 1 (P(X <= 1) = 11/1024 < 2.5 %, P(X <= 2) = 56/1024 > 2.5 %): [x_2, x_9].
   EXPECT_EQ(s.median_ci.low, 2.0);
   EXPECT_EQ(s.median_ci.high, 9.0);
+}
+
+TEST(Summary, MedianWithInfinitiesCountsThemAsTheLargestValues) {
+  constexpr Real kInf = std::numeric_limits<Real>::infinity();
+  // Ten values, 1..7 and three infinities: the order statistics as for finite values.
+  const Median m = median_with_infinities({kInf, 3.0, 1.0, kInf, 2.0, 7.0, 5.0, kInf, 4.0, 6.0});
+  EXPECT_EQ(m.median, 5.5);  // (5 + 6) / 2
+  EXPECT_EQ(m.ci.low, 2.0);  // x_(2) and x_(9), as describe's interval of ten values
+  EXPECT_EQ(m.ci.high, kInf);
+  EXPECT_EQ(median_with_infinities({1.0, kInf, kInf, kInf}).median, kInf);
+  const Statistics finite = metrics::describe({1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+  const Median same = median_with_infinities({1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+  EXPECT_EQ(same.median, finite.median);
+  EXPECT_EQ(same.ci.low, finite.median_ci.low);
+  EXPECT_EQ(same.ci.high, finite.median_ci.high);
+  EXPECT_THROW(median_with_infinities({}), std::invalid_argument);
+  EXPECT_THROW(median_with_infinities({1.0, std::nan("")}), std::invalid_argument);
 }
 
 TEST(Summary, WilsonIntervalForSuccessRate) {

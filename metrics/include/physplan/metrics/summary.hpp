@@ -25,6 +25,16 @@ struct Statistics {
 // Statistics of the finite values in `values` (NaN and infinities are skipped).
 Statistics describe(std::vector<Real> values);
 
+// The median of `values` and its 95 % distribution-free interval (order statistics, as
+// describe's), where +infinity counts as a value larger than any other: e.g. the cost of a run
+// that has no solution yet. The median, or an end of its interval, is infinite when that many
+// values are. Throws std::invalid_argument for an empty sample or a NaN or -infinity in it.
+struct Median {
+  Real median = 0.0;
+  Interval ci;
+};
+Median median_with_infinities(std::vector<Real> values);
+
 // The q-quantile (0 <= q <= 1) of the finite values, interpolated linearly between order
 // statistics (R's and numpy's default: the median for q = 0.5); NaN for no value.
 Real quantile(std::vector<Real> values, Real q);
