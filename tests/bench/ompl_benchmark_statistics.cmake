@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The ctest bench.ompl_benchmark_statistics: writes a sample report (test_report's
 # ReportSample test, into DIR), reads its OMPL logs with OMPL's ompl_benchmark_statistics into
-# an SQLite database, and checks that the database holds one row per run of runs.csv.
+# an SQLite database, and checks that the database holds one row per run of runs.csv and the
+# best cost over time (progress) of every solved run.
 #   cmake -DTEST_REPORT=... -DSCRIPT=.../ompl_benchmark_statistics -DDIR=... -P this_file
 file(REMOVE_RECURSE ${DIR})
 execute_process(
@@ -28,16 +29,30 @@ file(STRINGS ${DIR}/runs.csv csv_lines)
 list(LENGTH csv_lines csv_count)
 math(EXPR expected "${csv_count} - 1")
 find_program(SQLITE3 sqlite3)
-if(SQLITE3)
-  execute_process(COMMAND ${SQLITE3} ${DIR}/results.db "select count(*) from runs"
-    RESULT_VARIABLE rc OUTPUT_VARIABLE count OUTPUT_STRIP_TRAILING_WHITESPACE)
-else()
-  execute_process(COMMAND python3 -c
-    "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from runs').fetchone()[0])"
-    ${DIR}/results.db
-    RESULT_VARIABLE rc OUTPUT_VARIABLE count OUTPUT_STRIP_TRAILING_WHITESPACE)
-endif()
-if(NOT rc EQUAL 0 OR NOT count EQUAL expected)
+function(query sql result)
+  if(SQLITE3)
+    execute_process(COMMAND ${SQLITE3} ${DIR}/results.db "${sql}"
+      RESULT_VARIABLE rc OUTPUT_VARIABLE value OUTPUT_STRIP_TRAILING_WHITESPACE)
+  else()
+    execute_process(COMMAND python3 -c
+      "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])"
+      ${DIR}/results.db "${sql}"
+      RESULT_VARIABLE rc OUTPUT_VARIABLE value OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the query '${sql}' failed on ${DIR}/results.db")
+  endif()
+  set(${result} "${value}" PARENT_SCOPE)
+endfunction()
+query("select count(*) from runs" count)
+if(NOT count EQUAL expected)
   message(FATAL_ERROR "the database has '${count}' runs, runs.csv has ${expected}")
 endif()
-message(STATUS "ompl_benchmark_statistics read ${log_count} logs, ${count} runs")
+# Every successful run has its best cost over time in the progress table, no other run.
+query("select count(*) from runs where solved = 1" solved)
+query("select count(distinct runid) from progress where best_cost is not null" progressed)
+if(solved EQUAL 0 OR NOT progressed EQUAL solved)
+  message(FATAL_ERROR "the progress table has best costs of '${progressed}' runs, ${solved} solved")
+endif()
+message(STATUS "ompl_benchmark_statistics read ${log_count} logs, ${count} runs, "
+               "${progressed} with progress")

@@ -173,7 +173,7 @@ TEST(Refusals, ResumeRefusesASceneWhoseFileChanged) {
   EXPECT_EQ(text_of(dir / "out" / "results.jsonl"), results) << "nothing touched";
 }
 
-TEST(Refusals, ResumeRefusesOtherPlannerSettingsOrAnotherShard) {
+TEST(Refusals, ResumeRefusesOtherPlannerSettingsObjectiveOrShard) {
   const fs::path dir = scratch("changed_settings");
   Config c = one_run(dir / "out", "paper_a");
   std::ostringstream quiet;
@@ -182,6 +182,10 @@ TEST(Refusals, ResumeRefusesOtherPlannerSettingsOrAnotherShard) {
   other.planner_settings["objective"] = "action";
   EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }),
                        "another planner setting objective ((not set) then, action now)"));
+  other = c;
+  other.objective = "smoothness";
+  EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }),
+                       "another --objective (action then, smoothness now)"));
   other = c;
   other.shard_count = 2;
   EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }), "another --shard"));

@@ -223,5 +223,38 @@ TEST(Runner, ARunsRecordIsTheSameWhateverRanBeforeIt) {
   EXPECT_EQ(without_timing(run_one(c, anew, job).record), alone);
 }
 
+TEST(Runner, ASuccessRecordsItsBestCostOverTime) {
+  Config c = small_config("best_cost", 1);
+  c.objective = "action";
+  const PreparedScene scene = prepare_scenes(c)[0];
+  // A planner that stops at its first solution: one sample, its replay's action at its time.
+  const RunRecord kpiece =
+      run_one(c, scene, {.scene = 0, .planner = "kpiece", .run = 0, .seed = 5}).record;
+  ASSERT_TRUE(kpiece.success);
+  ASSERT_EQ(kpiece.best_cost.size(), 1u);
+  EXPECT_DOUBLE_EQ(kpiece.best_cost[0].cost, *kpiece.action);
+  EXPECT_EQ(kpiece.best_cost[0].iterations, kpiece.iterations);
+  EXPECT_EQ(kpiece.best_cost[0].seconds, kpiece.time);
+  // SST, given the objective, improves until its limit: costs never rise, times and iterations
+  // grow, the last cost is the action of the replayed solution.
+  c.time_limit = 3.0;
+  const RunRecord sst =
+      run_one(c, scene, {.scene = 0, .planner = "sst", .run = 0, .seed = 5}).record;
+  ASSERT_TRUE(sst.success);
+  ASSERT_FALSE(sst.best_cost.empty());
+  for (std::size_t i = 1; i < sst.best_cost.size(); ++i) {
+    EXPECT_LT(sst.best_cost[i].cost, sst.best_cost[i - 1].cost) << i;
+    EXPECT_GE(sst.best_cost[i].seconds, sst.best_cost[i - 1].seconds) << i;
+    EXPECT_GT(sst.best_cost[i].iterations, sst.best_cost[i - 1].iterations) << i;
+  }
+  EXPECT_LE(sst.best_cost.back().seconds, sst.time);
+  EXPECT_NEAR(sst.best_cost.back().cost, *sst.action, 1e-9 * *sst.action);
+  // The series goes through results.jsonl unchanged, its times a timing field.
+  EXPECT_EQ(record_from_json(to_json(sst)).best_cost.size(), sst.best_cost.size());
+  EXPECT_EQ(without_timing(record_from_json(to_json(sst))), without_timing(sst));
+  EXPECT_FALSE(without_timing(sst).contains("best_cost_seconds"));
+  EXPECT_TRUE(without_timing(sst).contains("best_cost"));
+}
+
 }  // namespace
 }  // namespace physplan::bench

@@ -118,7 +118,8 @@ Command parse_command_line(const std::vector<std::string>& args) {
   std::string scenes_text = "paper_a,paper_b,paper_c", planners_text = default_planners();
   std::vector<std::string> scene_files;
   std::string runs = "10", time_limit = fmt::format("{:g}", kDefaultTimeLimit), seed = "1", workers,
-              out = "results", shard = "1/1", memory_limit, objective;
+              out = "results", shard = "1/1", memory_limit,
+              objective = std::string(kDefaultObjective);
   bool resume = false, no_rules = false;
   app.add_option("--scenes", scenes_text, "comma-separated scene names or files")
       ->capture_default_str();
@@ -142,8 +143,9 @@ Command parse_command_line(const std::vector<std::string>& args) {
                  "address-space limit of each run's process in MB, 0 for none (default: 3/4 "
                  "of the memory shared among the workers)");
   app.add_option("--objective", objective,
-                 "the cost optimising planners (sst) minimise: duration, path_length, action, "
-                 "smoothness or work (default: the planner's own)");
+                 "the cost of every run's best cost over time, which optimising planners (sst) "
+                 "minimise: duration, path_length, action, smoothness or work")
+      ->capture_default_str();
 
   CLI::App* merge = app.add_subcommand("merge", "join the results of several shards and report");
   MergeCommand merge_command;

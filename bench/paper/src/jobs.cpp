@@ -110,7 +110,7 @@ void validate(const Config& c) {
     for (const std::string& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("--planners: unknown planner '" + p + "'; known: " + known);
   }
-  if (!c.objective.empty()) parse_objective(c.objective, "--objective");
+  parse_objective(c.objective, "--objective");
   std::map<std::string, std::string> scenes;  // name -> file
   for (const SceneRef& s : c.scenes) {
     const auto [it, fresh] = scenes.emplace(s.name, s.file);

@@ -108,6 +108,21 @@ std::vector<RunProperty> run_properties(const std::vector<RunRecord>& records) {
   return p;
 }
 
+// The progress properties (OMPL's planners' "best cost" over time): per run, in the order of
+// the run lines, its best-cost series as samples "time,cost,iterations," each ended by ";".
+std::string progress_block(const std::vector<const RunRecord*>& runs) {
+  std::string out =
+      "3 progress properties for each run\ntime REAL\nbest cost REAL\n"
+      "iterations INTEGER\n";
+  out += fmt::format("{} runs\n", runs.size());
+  for (const RunRecord* r : runs) {
+    for (const RunRecord::CostSample& s : r->best_cost)
+      out += fmt::format("{},{},{},;", ompl_real(s.seconds), ompl_real(s.cost), s.iterations);
+    out += "\n";
+  }
+  return out;
+}
+
 std::string cpu_info() {
   std::ifstream in("/proc/cpuinfo");
   std::string line, model;
@@ -157,6 +172,7 @@ void write_ompl_log(const Config& config, const std::string& scene,
   property("scene VARCHAR(128)", scene);
   property("rules BOOLEAN", ompl_bool(config.rules));
   property("base_seed VARCHAR(24)", std::to_string(config.seed));
+  property("cost_objective VARCHAR(32)", config.objective);
   property("physplan_version VARCHAR(128)", config.version);
   if (!scene_file.empty()) property("scene_file VARCHAR(512)", scene_file);
   if (loaded) {
@@ -227,6 +243,7 @@ void write_ompl_log(const Config& config, const std::string& scene,
       for (const RunProperty& p : props) out += one_line(p.value(*r)) + "; ";
       out += "\n";
     }
+    out += progress_block(runs);
     out += ".\n";
   }
   write_text(file, out);

@@ -178,6 +178,16 @@ json to_json(const RunRecord& r) {
   put_optional(j, "smoothness", r.smoothness);
   put_optional(j, "duration", r.duration);
   put_optional(j, "path_length", r.path_length);
+  // The series as three arrays, so that its times stand apart as a timing field.
+  json costs = json::array(), iterations = json::array(), seconds = json::array();
+  for (const RunRecord::CostSample& s : r.best_cost) {
+    costs.push_back(s.cost);
+    iterations.push_back(s.iterations);
+    seconds.push_back(s.seconds);
+  }
+  j["best_cost"] = costs;
+  j["best_cost_iterations"] = iterations;
+  j["best_cost_seconds"] = seconds;
   return j;
 }
 
@@ -216,6 +226,17 @@ RunRecord record_from_json(const json& j) {
   r.smoothness = get_optional(j, "smoothness");
   r.duration = get_optional(j, "duration");
   r.path_length = get_optional(j, "path_length");
+  const auto costs = j.at("best_cost").get<std::vector<double>>();
+  const auto iterations = j.at("best_cost_iterations").get<std::vector<std::int64_t>>();
+  const auto seconds = j.at("best_cost_seconds").get<std::vector<double>>();
+  if (iterations.size() != costs.size() || seconds.size() != costs.size())
+    throw std::invalid_argument(
+        "best_cost, best_cost_iterations and best_cost_seconds: expected arrays of one length, "
+        "got " +
+        std::to_string(costs.size()) + ", " + std::to_string(iterations.size()) + " and " +
+        std::to_string(seconds.size()));
+  for (std::size_t i = 0; i < costs.size(); ++i)
+    r.best_cost.push_back({costs[i], iterations[i], seconds[i]});
   return r;
 }
 
@@ -279,7 +300,7 @@ std::vector<RunRecord> read_records(const std::string& path) {
     }
     try {
       records.push_back(record_from_json(j));
-    } catch (const json::exception& e) {
+    } catch (const std::exception& e) {  // a json::exception, or a field out of shape
       throw std::runtime_error(path + ":" + std::to_string(number) +
                                ": malformed run record: " + e.what());
     }

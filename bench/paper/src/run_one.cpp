@@ -3,12 +3,14 @@
 // made by name and run to its limit, its path replayed from the start, its metrics, run 0's
 // picture; and what every run of a scene shares (prepare_scenes).
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "physplan/bench/palette.hpp"
 #include "physplan/bench/pictures.hpp"
 #include "physplan/bench/runner.hpp"
+#include "physplan/cost.hpp"
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/planners/registry.hpp"
@@ -38,12 +40,24 @@ ParameterMap planner_parameters(const Config& config, const physics::Scene& scen
   return p;
 }
 
+// The best cost over time of a successful run: an optimising planner's improvements (its own
+// costs, which are the metrics of their replays: tests/planners/test_sst.cpp), or the one
+// solution of a planner that stops at its first, at its planning time.
+std::vector<RunRecord::CostSample> best_cost_over_time(const PlannerResult& result,
+                                                       double replayed_cost) {
+  std::vector<RunRecord::CostSample> series;
+  for (const CostImprovement& c : result.improvements)
+    series.push_back({c.cost, c.iterations, c.seconds});
+  if (series.empty())
+    series.push_back({replayed_cost, result.counters.iterations, result.counters.total_seconds});
+  return series;
+}
+
 }  // namespace
 
 ParameterMap planner_settings(const Config& config, const std::string& planner) {
   ParameterMap p = config.planner_settings;
-  if (!config.objective.empty() && has_planner(planner) && planner_entry(planner).optimizes)
-    p["objective"] = config.objective;
+  if (has_planner(planner) && planner_entry(planner).optimizes) p["objective"] = config.objective;
   return p;
 }
 
@@ -113,8 +127,11 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   const ReplayReport planned = replay(problem, path);
   r.replay_reaches_goal = planned.all_steps_valid && planned.reaches_goal;
   r.replay_error = planned.max_state_error;
+  std::optional<double> replayed_cost;  // the objective's metric of the replay
   if (!path.empty()) {
-    const metrics::Summary m = metrics::summarize(metrics::record(problem, path));
+    const metrics::Trajectory trajectory = metrics::record(problem, path);
+    replayed_cost = metrics::measure(parse_objective(config.objective, "objective"), trajectory);
+    const metrics::Summary m = metrics::summarize(trajectory);
     r.action = m.action;
     r.power = m.power;
     r.smoothness = m.smoothness;
@@ -127,6 +144,7 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   r.rules_respected = checked.all_steps_valid;
   if (!checked.all_steps_valid) r.broken_rule = checking_rules.set.last_rejection().rule;
   r.success = result.status == Status::kExact && r.replay_reaches_goal && r.rules_respected;
+  if (r.success) r.best_cost = best_cost_over_time(result, *replayed_cost);
 
   if (!picture_file.empty()) try {
       const PictureStyle style{planner_label(job.planner) + " on " + r.scene + ", run 0",

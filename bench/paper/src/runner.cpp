@@ -190,8 +190,7 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
                 " then, " + text(here, now.planner_settings) + " now)");
     }
   if (saved.objective != now.objective)
-    differs("another --objective (" + (saved.objective.empty() ? "(not set)" : saved.objective) +
-            " then, " + (now.objective.empty() ? "(not set)" : now.objective) + " now)");
+    differs("another --objective (" + saved.objective + " then, " + now.objective + " now)");
   if (saved.time_limit != now.time_limit) differs("another --time-limit");
   if (saved.seed != now.seed) differs("another --seed");
   if (saved.rules != now.rules) differs("another --no-rules setting");

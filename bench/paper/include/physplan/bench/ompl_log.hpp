@@ -2,7 +2,8 @@
 // <scene>.log: an OMPL benchmark log of one scene, which OMPL's ompl_benchmark_statistics reads
 // into the Planner Arena database. Per scene: a header, the experiment properties, then per
 // planner `control_<Name>` with its common properties and one line per run, OMPL's own run
-// properties first (time, solved, status, ...), then physplan's (metrics, counters).
+// properties first (time, solved, status, ...), then physplan's (metrics, counters), then the
+// progress properties: each run's best cost over time (time, best cost, iterations).
 #pragma once
 
 #include <map>

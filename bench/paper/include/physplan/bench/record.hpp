@@ -16,6 +16,9 @@
 
 namespace physplan::bench {
 
+// The objective when --objective is not given (physplan/cost.hpp's names).
+inline constexpr std::string_view kDefaultObjective = "action";
+
 struct SceneRef {
   std::string name;  // "paper_a", or the file's stem
   std::string file;  // the YAML file (absolute or relative to where the benchmark started)
@@ -31,8 +34,9 @@ struct Config {
   bool rules = true;         // plan with the knowledge module's rules
   // What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
   std::map<std::string, std::string> planner_settings;
-  // --objective: the cost optimising planners (sst) minimise, given to them alone; empty: theirs.
-  std::string objective;
+  // --objective: the cost optimising planners (sst) minimise, given to them alone, and the cost
+  // of every run's best-cost-over-time series (RunRecord::best_cost), whatever its planner.
+  std::string objective = std::string(kDefaultObjective);
   int workers = 2;
   int shard_index = 1, shard_count = 1;  // --shard K/N
   std::string out_dir = "results";
@@ -75,6 +79,16 @@ struct RunRecord {
   // Metrics on the re-simulated trajectory (present when the path is non-empty).
   std::optional<double> action, power, smoothness, duration, path_length;
   int segments = 0;
+  // The best cost over time, under Config::objective, of a successful run: every improvement of
+  // an optimising planner (its own cost of each path found, the last one its solution's), the
+  // one solution of any other planner (the metric of its replay, at its planning time). Costs
+  // never increase, times never decrease; empty for a run that did not succeed.
+  struct CostSample {
+    double cost = 0.0;
+    std::int64_t iterations = 0;  // iterations done when it was found
+    double seconds = 0.0;         // planning time when it was found
+  };
+  std::vector<CostSample> best_cost;
   // Explanations: steps rejected per rule, and physics' own stops, while planning.
   std::map<std::string, std::int64_t> rule_rejections;
   std::map<std::string, std::int64_t> physics_stops;
@@ -101,7 +115,7 @@ RunRecord record_from_json(const nlohmann::json& j);
 // run to the next. Every other field is the same for the same seed, however the runs are split
 // across processes, shards and resumed sessions.
 inline const std::vector<std::string> kTimingFields{"time", "propagate_seconds", "other_seconds",
-                                                    "wall_seconds"};
+                                                    "wall_seconds", "best_cost_seconds"};
 // The record as JSON without its timing fields.
 nlohmann::json without_timing(const RunRecord& r);
 // Two records that agree on every non-timing field.

@@ -50,7 +50,7 @@ struct RunOutcome {
 
 // The settings `planner` is given besides its seed and the scene's goal bias: the
 // configuration's planner_settings, and for an optimising planner (PlannerEntry::optimizes)
-// the configuration's objective, if one is set.
+// the configuration's objective.
 ParameterMap planner_settings(const Config& config, const std::string& planner);
 
 // Plans one run and checks it: replay from the start under the paper's rules, metrics on the
