@@ -102,6 +102,7 @@ RunRecord record(const std::string& scene, const std::string& planner, int run, 
     r.segments = 3;
     r.controls = kPushControls;
     r.steps = kPushSteps;
+    r.best_cost = {{action, r.iterations, time}};  // one solution, as a planner that stops
   }
   return r;
 }
@@ -214,6 +215,21 @@ TEST(ReportSummary, MarkdownHasTheTablesTestsAndReadings) {
       md, std::regex(R"(\| RRT +\| +4 \| +75 % \(3/4\) \|.*\| +7 \| .*\| +6\.5 \|)")))
       << md;
   EXPECT_NE(md.find("## Animations\n\n- not requested"), std::string::npos);
+  // The best cost (action) at 1 s and at the limit, 10 s: KPIECE's four runs 10..13 by 4 s,
+  // RRT's 20, 30, 40 and one failure (infinite); the median over every run, its CI the range.
+  EXPECT_NE(md.find("### Best cost over time"), std::string::npos);
+  EXPECT_TRUE(
+      std::regex_search(md, std::regex(R"(\| +1 \| KPIECE +\| +1/4 \| +∞ \| \[10, ∞\] +\|)")))
+      << md;
+  EXPECT_TRUE(
+      std::regex_search(md, std::regex(R"(\| +10 \| KPIECE +\| +4/4 \| +11\.5 \| \[10, 13\] +\|)")))
+      << md;
+  EXPECT_TRUE(
+      std::regex_search(md, std::regex(R"(\| +10 \| RRT +\| +3/4 \| +35 \| \[20, ∞\] +\|)")))
+      << md;
+  EXPECT_NE(md.find("KPIECE has the lower best action at 10 s on paper_a (median 11.5 vs 35 "),
+            std::string::npos)
+      << md;
 }
 
 // --- The OMPL log ----------------------------------------------------------------------------
@@ -223,7 +239,10 @@ struct ParsedLog {
   int experiment_properties = 0, planners = 0;
   std::vector<std::string> planner_names;
   std::vector<std::vector<std::string>> common, run_properties;
-  std::vector<std::vector<std::vector<std::string>>> runs;  // per planner, per run, values
+  std::vector<std::vector<std::vector<std::string>>> runs;    // per planner, per run, values
+  std::vector<std::vector<std::string>> progress_properties;  // per planner
+  // Per planner, per run, per sample, its values.
+  std::vector<std::vector<std::vector<std::vector<std::string>>>> progress;
 };
 
 ParsedLog parse_log(const std::string& text) {
@@ -294,6 +313,28 @@ ParsedLog parse_log(const std::string& text) {
       EXPECT_EQ(static_cast<int>(values.size()), r) << line;
       log.runs.back().push_back(values);
     }
+    // The progress properties: "<k> progress properties for each run", k lines "name TYPE",
+    // "<n> runs", then per run its samples, each "v,v,...," and ended by ";".
+    const int k = leading_count(next(), "progress properties for each run");
+    log.progress_properties.emplace_back();
+    for (int j = 0; j < k; ++j) log.progress_properties.back().push_back(next());
+    EXPECT_EQ(leading_count(next(), "runs"), n);
+    log.progress.emplace_back();
+    for (int run = 0; run < n; ++run) {
+      const std::string& line = next();
+      log.progress.back().emplace_back();
+      for (std::size_t at = 0, end; (end = line.find(';', at)) != std::string::npos; at = end + 1) {
+        const std::string sample = line.substr(at, end - at);
+        EXPECT_EQ(sample.back(), ',') << line;
+        std::vector<std::string> values;
+        for (std::size_t from = 0, comma; (comma = sample.find(',', from)) != std::string::npos;
+             from = comma + 1)
+          values.push_back(sample.substr(from, comma - from));
+        EXPECT_EQ(static_cast<int>(values.size()), k) << line;
+        log.progress.back().back().push_back(values);
+      }
+      EXPECT_TRUE(line.empty() || line.back() == ';') << line;
+    }
     EXPECT_EQ(next(), ".");
   }
   EXPECT_EQ(i, lines.size()) << "lines after the last planner";
@@ -344,6 +385,28 @@ TEST(OmplLog, HasExactlyTheDocumentedStructure) {
   EXPECT_EQ(rrt[3][column("action REAL")], "");  // no solution: an empty value (NULL)
   EXPECT_EQ(rrt[0][column("time REAL")], "5");
   EXPECT_EQ(log.runs[1][0][column("status ENUM")], "4");  // EST: none -> Timeout
+  // The best cost over time as progress properties: RRT's run 0 solved at 5 s with action 20
+  // after 100 iterations; run 3 failed, so it has no sample.
+  for (int p = 0; p < 3; ++p)
+    EXPECT_EQ(log.progress_properties[static_cast<std::size_t>(p)],
+              (std::vector<std::string>{"time REAL", "best cost REAL", "iterations INTEGER"}));
+  EXPECT_EQ(log.progress[0][0], (std::vector<std::vector<std::string>>{{"5", "20", "100"}}));
+  EXPECT_TRUE(log.progress[0][3].empty());
+  EXPECT_NE(text.find("cost_objective VARCHAR(32) = action\n"), std::string::npos);
+}
+
+TEST(OmplLog, AnOptimisingPlannersEveryImprovementIsAProgressSample) {
+  TempDir dir("ompl_progress");
+  RunRecord sst = record("paper_a", "sst", 0, true, 10.0, 7.0);
+  sst.best_cost = {{12.5, 40, 0.25}, {9.0, 900, 2.5}, {7.0, 5000, 9.75}};
+  Config c = sample_config(dir.str());
+  c.planners = {"sst"};
+  write_ompl_log(c, "paper_a", {sst}, dir.file("paper_a.log"));
+  const ParsedLog log = parse_log(read(dir.file("paper_a.log")));
+  ASSERT_EQ(log.progress.size(), 1u);
+  EXPECT_EQ(log.progress[0][0],
+            (std::vector<std::vector<std::string>>{
+                {"0.25", "12.5", "40"}, {"2.5", "9", "900"}, {"9.75", "7", "5000"}}));
 }
 
 // --- runs.csv --------------------------------------------------------------------------------
@@ -374,9 +437,9 @@ TEST(Figures, AreSvgDocumentsOnePerMetric) {
   TempDir dir("figures");
   const std::vector<std::string> files = write_figures(
       summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(), "mm");
-  ASSERT_EQ(files.size(), 7u);
-  for (const char* name : {"time", "time_distribution", "success_over_time", "success", "action",
-                           "power", "smoothness"}) {
+  ASSERT_EQ(files.size(), 8u);
+  for (const char* name : {"time", "time_distribution", "success_over_time", "cost_over_time",
+                           "success", "action", "power", "smoothness"}) {
     const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
     EXPECT_TRUE(svg.starts_with("<svg")) << name;
     EXPECT_TRUE(svg.ends_with("</svg>\n")) << name;
@@ -462,6 +525,26 @@ TEST(Figures, SuccessOverTimeEndsAtEachPlannersShare) {
     EXPECT_NE(svg.find(g + R"(data-planner="rrt" data-final="75")"), std::string::npos);
     EXPECT_NE(svg.find(g + R"(data-planner="est" data-final="0")"), std::string::npos);
   }
+}
+
+TEST(Figures, CostOverTimeEndsAtEachPlannersMedianBestCost) {
+  TempDir dir("costovertime");
+  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(),
+                "mm");
+  const std::string svg = read(dir.file("figure_cost_over_time.svg"));
+  // Per scene: KPIECE's median 11.5 at the limit (four runs, 10..13), RRT's 35 (20, 30, 40 and
+  // a failure); EST never solved: no curve. The median is finite from KPIECE's third run on.
+  EXPECT_EQ(count_of(svg, R"(class="cost-curve")"), 4);
+  EXPECT_EQ(count_of(svg, R"(class="band")"), 4);
+  for (const char* group : {"paper_a", "paper_b"}) {
+    const std::string g = std::string(R"(data-group=")") + group + R"(" )";
+    EXPECT_NE(svg.find(g + R"(data-planner="kpiece" data-final="11.5")"), std::string::npos);
+    EXPECT_NE(svg.find(g + R"(data-planner="rrt" data-final="35")"), std::string::npos);
+    EXPECT_EQ(svg.find(g + R"(data-planner="est")"), std::string::npos);
+  }
+  EXPECT_NE(svg.find("best action [N s mm]"), std::string::npos);
+  EXPECT_NE(svg.find("log scale"), std::string::npos);
+  EXPECT_EQ(svg.find("overall"), std::string::npos);  // costs of different scenes: not pooled
 }
 
 // --- The page --------------------------------------------------------------------------------

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The report's figures: see figures.hpp. Sections: bar figures (time, success, the metrics),
-// the time distribution, success over time, write_figures.
+// the time distribution, success over time, best cost over time, write_figures.
 #include "physplan/bench/figures.hpp"
 
 #include <algorithm>
@@ -182,6 +182,9 @@ const std::vector<FigureInfo>& figure_infos() {
        "Every run's planning time: boxes (quartiles, median) over the runs, "
        "failures hollow at the limit, log axis."},
       {"success_over_time", "The share of runs solved by time t, per scene and overall."},
+      {"cost_over_time",
+       "Best cost (the --objective) against time per scene: the median over every run, a run "
+       "without a solution yet counted as infinite, with its 95 % CI; log time axis."},
       {"success", "Success rate with its 95 % Wilson interval: the paper's Fig. 5."},
       {"action", "Mean action over successful runs, 95 % CIs: the paper's Fig. 6."},
       {"power", "Mean power over successful runs, 95 % CIs: the paper's Fig. 7."},
@@ -202,6 +205,7 @@ std::vector<std::string> write_figures(const BenchmarkSummary& s,
   time_figure(files.emplace_back(path("time")), s, records, groups);
   time_distribution_figure(files.emplace_back(path("time_distribution")), s, records);
   success_over_time_figure(files.emplace_back(path("success_over_time")), s, records);
+  cost_over_time_figure(files.emplace_back(path("cost_over_time")), s, records, length_unit);
   metric_figure(files.emplace_back(path("success")), s, groups, std::nullopt, "Success rate",
                 length_unit);
   metric_figure(files.emplace_back(path("action")), s, groups, Metric::kAction,

@@ -13,12 +13,13 @@ struct KnownPlanner {
   const char* label;
   const char* colour;
 };
-constexpr std::array<KnownPlanner, 5> kKnownPlanners{{
+constexpr std::array<KnownPlanner, 6> kKnownPlanners{{
     {"rrt", "RRT", "#1f77b4"},
     {"est", "EST", "#8c564b"},
     {"kpiece", "KPIECE", "#d62728"},
     {"syclop-rrt", "SyCLoP-RRT", "#ff7f0e"},
     {"syclop-est", "SyCLoP-EST", "#9467bd"},
+    {"sst", "SST", "#2ca02c"},
 }};
 constexpr std::array<const char*, 6> kPalette{"#17becf", "#bcbd22", "#e377c2",
                                               "#7f7f7f", "#393b79", "#637939"};

@@ -96,6 +96,8 @@ std::string describe_file(const std::string& path) {
     return "every run's planning time per scene and planner: boxes over the runs, log axis";
   if (name == "figure_success_over_time.svg")
     return "the share of runs solved by time t, per scene and overall";
+  if (name == "figure_cost_over_time.svg")
+    return "the median best cost (the --objective) against time per scene, 95 % band, log axis";
   if (name == "figure_time.svg")
     return "mean planning time per scene and overall, log axis, 95 % CIs (paper's Fig. 4)";
   if (starts("figure_"))

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "physplan/bench/cost_over_time.hpp"
 #include "physplan/bench/format.hpp"
 #include "physplan/bench/palette.hpp"
 
@@ -31,6 +32,25 @@ std::pair<double, double> time_range(const std::vector<RunRecord>& records, doub
 }
 
 std::string colour_of(const std::string& planner) { return xml_escape(planner_colour(planner)); }
+
+// Panels in two columns, each 190 px high, under the title: the figure's height, and the area
+// of panel p.
+struct Panels {
+  static constexpr std::size_t kColumns = 2;
+  static constexpr double kPanelHeight = 190.0, kTopMargin = 50.0, kBottomMargin = 10.0;
+  std::size_t count;
+  double height() const {
+    const std::size_t rows = (count + kColumns - 1) / kColumns;
+    return kTopMargin + static_cast<double>(rows) * kPanelHeight + kBottomMargin;
+  }
+  double legend_top() const { return height() - kTopMargin - 18.0; }
+  Area area(std::size_t p) const {
+    const double width = (kFigurePlot.right - kFigurePlot.left + kPanelGap) / kColumns;
+    const double left = kFigurePlot.left + static_cast<double>(p % kColumns) * width;
+    const double top = height() - kTopMargin - static_cast<double>(p / kColumns) * kPanelHeight;
+    return {left, top - kPanelHeight + 55.0, left + width - kPanelGap, top - 18.0};
+  }
+};
 
 }  // namespace
 
@@ -111,10 +131,9 @@ void success_over_time_figure(const std::string& file, const BenchmarkSummary& s
                               const std::vector<RunRecord>& records) {
   std::vector<std::string> panels = s.scenes;
   panels.push_back(kOverall);
-  const std::size_t columns = 2, rows = (panels.size() + columns - 1) / columns;
-  const double panel_height = 190.0, top_margin = 50.0, bottom_margin = 10.0;
-  const double height = top_margin + static_cast<double>(rows) * panel_height + bottom_margin;
-  Chart chart(kFigureWidth, height, "Success against time: the share of runs solved by time t");
+  const Panels layout{panels.size()};
+  Chart chart(kFigureWidth, layout.height(),
+              "Success against time: the share of runs solved by time t");
   Svg& svg = chart.svg();
   // Every panel spans the same times: from the fastest success's decade to the limit, or to
   // the slowest run's decade when every run succeeded well before the limit.
@@ -128,13 +147,8 @@ void success_over_time_figure(const std::string& file, const BenchmarkSummary& s
   const double end = to_limit ? s.time_limit : slowest;
   const Axis x =
       Axis::log(fastest < end ? fastest : 0.01 * end, end, "time [s], log scale", !to_limit);
-  const double panel_width = (kFigurePlot.right - kFigurePlot.left + kPanelGap) / columns;
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    const std::size_t row = p / columns, column = p % columns;
-    const double left = kFigurePlot.left + static_cast<double>(column) * panel_width;
-    const double top = height - top_margin - static_cast<double>(row) * panel_height;
-    const Area area{left, top - panel_height + 55.0, left + panel_width - kPanelGap, top - 18.0};
-    Plot plot(svg, area, x, Axis::linear(0.0, 100.0, "solved [%]", 0.0, 100.0));
+    Plot plot(svg, layout.area(p), x, Axis::linear(0.0, 100.0, "solved [%]", 0.0, 100.0));
     plot.draw_axes(panels[p]);
     for (const std::string& planner : s.planners) {
       const std::vector<const RunRecord*> runs = runs_of(records, panels[p], planner);
@@ -162,9 +176,92 @@ void success_over_time_figure(const std::string& file, const BenchmarkSummary& s
     if (to_limit) plot.reference_x(s.time_limit, "limit " + num(s.time_limit) + " s");
   }
   const std::string limit = fmt::format("time limit {} s", num(s.time_limit));
-  chart.legend(kLegendX, height - top_margin - 18.0, planner_legend(s.planners),
+  chart.legend(kLegendX, layout.legend_top(), planner_legend(s.planners),
                {"below 100 % at the right:", "some runs failed;",
                 to_limit ? limit : limit + ": every run", to_limit ? "" : "solved long before"});
+  chart.save(file);
+}
+
+// --- Best cost over time ----------------------------------------------------------------------
+
+namespace {
+
+constexpr int kCurveTimes = 160;  // times per curve, spread on the log axis (and every sample's)
+
+// One planner's median curve and band in a panel: step lines, held from each time to the next,
+// drawn where the median is finite; the band's upper end cut at the plot's top.
+void draw_cost_curve(Svg& svg, const Plot& plot, const std::vector<CostAt>& curve,
+                     const std::string& planner, const std::string& scene) {
+  const Axis& y = plot.y_axis();
+  const auto clip = [&](double v) { return plot.y(std::min(v, y.high)); };
+  for (std::size_t begin = 0; begin < curve.size();) {
+    if (!std::isfinite(curve[begin].median.median)) {
+      ++begin;
+      continue;
+    }
+    std::size_t end = begin;
+    while (end < curve.size() && std::isfinite(curve[end].median.median)) ++end;
+    std::vector<std::pair<Real, Real>> median, upper, lower;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double x0 = plot.x(curve[i].t);
+      const double x1 = plot.x(i + 1 < curve.size() ? curve[i + 1].t : plot.x_axis().high);
+      const CostAt& c = curve[i];
+      median.insert(median.end(), {{x0, clip(c.median.median)}, {x1, clip(c.median.median)}});
+      upper.insert(upper.end(), {{x0, clip(c.median.ci.high)}, {x1, clip(c.median.ci.high)}});
+      lower.insert(lower.end(), {{x0, clip(c.median.ci.low)}, {x1, clip(c.median.ci.low)}});
+    }
+    upper.insert(upper.end(), lower.rbegin(), lower.rend());
+    svg.polygon(upper, fmt::format(R"(fill="{}" fill-opacity="0.16" stroke="none" class="band")",
+                                   colour_of(planner)));
+    svg.polyline(median, fmt::format(R"(stroke="{}" stroke-width="2" class="cost-curve" )"
+                                     R"(data-group="{}" data-planner="{}" data-final="{}")",
+                                     colour_of(planner), xml_escape(scene), xml_escape(planner),
+                                     exact_number(curve[end - 1].median.median)));
+    begin = end;
+  }
+}
+
+}  // namespace
+
+void cost_over_time_figure(const std::string& file, const BenchmarkSummary& s,
+                           const std::vector<RunRecord>& records, const std::string& length_unit) {
+  const Panels layout{s.scenes.size()};
+  const ObjectiveInfo info = objective_info(s.objective);
+  Chart chart(kFigureWidth, layout.height(),
+              "Best " + info.title + " against time: median over the runs, 95 % band");
+  Svg& svg = chart.svg();
+  // Every panel spans the same times: from the first solution's decade to the limit.
+  double first = s.time_limit;
+  for (const RunRecord& r : records)
+    for (const RunRecord::CostSample& c : r.best_cost)
+      if (c.seconds > 0.0) first = std::min(first, c.seconds);
+  const Axis x = Axis::log(first < s.time_limit ? first : 0.01 * s.time_limit, s.time_limit,
+                           "planning time [s], log scale", false);
+  for (std::size_t p = 0; p < s.scenes.size(); ++p) {
+    std::vector<std::pair<std::string, std::vector<CostAt>>> curves;
+    double high = 0.0;  // the largest finite median: the axis ends above it
+    for (const std::string& planner : s.planners) {
+      const std::vector<const RunRecord*> runs = runs_of(records, s.scenes[p], planner);
+      if (runs.empty()) continue;
+      curves.emplace_back(planner, cost_curve(runs, x.low, x.high, kCurveTimes));
+      for (const CostAt& c : curves.back().second)
+        if (std::isfinite(c.median.median)) high = std::max(high, c.median.median);
+    }
+    const Axis y =
+        Axis::linear(0.0, high > 0.0 ? high : 1.0,
+                     "best " + info.title + " [" + with_unit(info.unit, length_unit) + "]", 0.25);
+    Plot plot(svg, layout.area(p), x, y);
+    plot.draw_axes(s.scenes[p]);
+    for (const auto& [planner, curve] : curves)
+      draw_cost_curve(svg, plot, curve, planner, s.scenes[p]);
+    if (high == 0.0)
+      svg.text(layout.area(p).left + 10.0, layout.area(p).top - 20.0, "no run solved by the limit",
+               11, R"(fill="#555" class="note")");
+  }
+  chart.legend(kLegendX, layout.legend_top(), planner_legend(s.planners),
+               {"line: median best cost", "over every run (none yet", "counts as infinite);",
+                "band: its 95 % CI,", "cut at the top;", "from when more than",
+                "half the runs have one", fmt::format("time limit {} s", num(s.time_limit))});
   chart.save(file);
 }
 

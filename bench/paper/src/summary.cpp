@@ -124,6 +124,7 @@ const CellSummary* BenchmarkSummary::find(const std::string& scene,
 BenchmarkSummary summarize(const Config& config, const std::vector<RunRecord>& records) {
   BenchmarkSummary s;
   s.time_limit = config.time_limit;
+  s.objective = config.objective;
   // The config's order, then any other name of the records; names without a record left out.
   auto recorded = [&](auto member, const std::string& name) {
     return std::any_of(records.begin(), records.end(),

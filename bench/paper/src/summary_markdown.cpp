@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "physplan/bench/cost_over_time.hpp"
 #include "physplan/bench/format.hpp"
 #include "physplan/bench/palette.hpp"
 #include "physplan/bench/tables.hpp"
@@ -22,6 +23,33 @@ std::string tests_section(const BenchmarkSummary& s, const std::vector<RunRecord
   std::string out = pairwise_caption(tests) + "\n\n" + markdown(tests.table) + "\n";
   if (tests.readings.empty())
     out += fmt::format("No pair of planners differs at p < 0.05 on {}.\n", scene);
+  for (const std::string& r : tests.readings) out += "- " + r + "\n";
+  return out;
+}
+
+// The best cost over time at fixed times, and its pairwise tests.
+std::string cost_section(const Config& config, const BenchmarkSummary& s,
+                         const std::vector<RunRecord>& records, const std::string& scene,
+                         const std::string& length_unit) {
+  const ObjectiveInfo objective = objective_info(config.objective);
+  std::string out = fmt::format(
+      "Each run's best {} (`--objective {}`) by planning time t: an optimising planner's best "
+      "so far, another planner's one solution from the time it is found. The median is over "
+      "every run, a run without a solution by t counted as infinite (∞): it is finite once "
+      "more than half the runs have one.\n\n",
+      objective.title, config.objective);
+  out += markdown(cost_table(s, records, scene, length_unit));
+  const PairwiseTests tests = cost_tests(s, records, scene, length_unit);
+  if (tests.table.rows.empty()) return out;
+  out += fmt::format(
+      "\nTwo-sided p-values of the Mann-Whitney U test on the best {} at each time (every run, "
+      "∞ where none yet; — where neither planner has a solution). `*` p < 0.05; `**` below "
+      "the Bonferroni threshold 0.05 / {} = {}.\n\n",
+      objective.title, tests.tests, p_value(tests.threshold));
+  out += markdown(tests.table) + "\n";
+  if (tests.readings.empty())
+    out += fmt::format("No pair of planners differs at p < 0.05 on {} in best {}.\n", scene,
+                       objective.title);
   for (const std::string& r : tests.readings) out += "- " + r + "\n";
   return out;
 }
@@ -95,6 +123,8 @@ std::string summary_markdown(const Config& config, const BenchmarkSummary& s,
     out += "\n### Rule rejections while planning\n\n";
     for (const std::string& line : rules_lines(s, scene)) out += "- " + line + "\n";
     if (tests) out += "\n### Pairwise tests\n\n" + tests_section(s, records, scene, length_unit);
+    if (tests)
+      out += "\n### Best cost over time\n\n" + cost_section(config, s, records, scene, length_unit);
   };
   for (const std::string& scene : s.scenes) section(scene, scene, true);
   section(kOverall, "Overall (every scene's runs pooled; pairwise tests are per scene)", false);

@@ -2,8 +2,12 @@
 // The report's tables: see tables.hpp.
 #include "physplan/bench/tables.hpp"
 
+#include <cmath>
+#include <utility>
+
 #include <fmt/format.h>
 
+#include "physplan/bench/cost_over_time.hpp"
 #include "physplan/bench/palette.hpp"
 
 namespace physplan::bench {
@@ -128,32 +132,42 @@ PairTest metric_test(const CellSummary& a, const CellSummary& b, const MetricInf
   return t;
 }
 
-}  // namespace
+// The Mann-Whitney U test on the two cells' best costs at time t (a run without a solution by
+// then counted as infinite); not done when neither cell has a solution by then.
+PairTest cost_test(const std::string& planner_a, const std::string& planner_b,
+                   const std::vector<RunRecord>& records, const std::string& scene, double t,
+                   const ObjectiveInfo& objective, const std::string& length_unit) {
+  PairTest test;
+  const auto runs_a = runs_of(records, scene, planner_a),
+             runs_b = runs_of(records, scene, planner_b);
+  const CostAt a = cost_at(runs_a, t), b = cost_at(runs_b, t);
+  if (a.runs == 0 || b.runs == 0 || (a.solved == 0 && b.solved == 0)) return test;
+  const metrics::UTest u =
+      metrics::mann_whitney_u(best_costs_at(runs_a, t), best_costs_at(runs_b, t));
+  test.done = true;
+  test.p = u.p_value;
+  const bool a_lower = u.u < 0.5 * static_cast<double>(runs_a.size() * runs_b.size());
+  const auto& [lower, lower_cost] = a_lower ? std::pair{planner_a, a} : std::pair{planner_b, b};
+  const auto& [higher, higher_cost] = a_lower ? std::pair{planner_b, b} : std::pair{planner_a, a};
+  test.reading = fmt::format(
+      "{} has the lower best {} at {} s on {} (median {} vs {} {}; solved {}/{} vs {}/{}; p {})",
+      planner_label(lower), objective.title, num(t), scene, cost_text(lower_cost.median.median),
+      cost_text(higher_cost.median.median), with_unit(objective.unit, length_unit),
+      lower_cost.solved, lower_cost.runs, higher_cost.solved, higher_cost.runs, p_text(test.p));
+  return test;
+}
 
-PairwiseTests pairwise_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
-                             const std::string& scene, const std::string& length_unit) {
-  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
-  for (std::size_t i = 0; i < s.planners.size(); ++i)
-    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
-      const CellSummary* a = s.find(scene, s.planners[i]);
-      const CellSummary* b = s.find(scene, s.planners[j]);
-      if (a == nullptr || b == nullptr) continue;
-      std::vector<PairTest> tests{success_test(*a, *b, scene)};
-      for (const MetricInfo& info : metric_infos())
-        tests.push_back(metric_test(*a, *b, info, records, scene, s.time_limit, length_unit));
-      pairs.emplace_back(planner_label(a->planner) + " vs " + planner_label(b->planner),
-                         std::move(tests));
-    }
+// The table of a scene's pairwise tests (columns: the pair, then one per test), Bonferroni's
+// threshold over the tests done, and a reading of each p < 0.05.
+PairwiseTests tabulate(const std::vector<std::pair<std::string, std::vector<PairTest>>>& pairs,
+                       const std::vector<std::string>& columns) {
   PairwiseTests out;
   for (const auto& [name, tests] : pairs)
     for (const PairTest& t : tests) out.tests += t.done ? 1 : 0;
   out.threshold = metrics::bonferroni_threshold(0.05, out.tests);
-  out.table.header = {"pair", "success"};
-  out.table.align = "ll";
-  for (const MetricInfo& info : metric_infos()) {
-    out.table.header.push_back(info.title);
-    out.table.align += 'l';
-  }
+  out.table.header = {"pair"};
+  out.table.header.insert(out.table.header.end(), columns.begin(), columns.end());
+  out.table.align = std::string(out.table.header.size(), 'l');
   for (const auto& [name, tests] : pairs) {
     std::vector<std::string> cells{name};
     for (const PairTest& t : tests) {
@@ -169,6 +183,72 @@ PairwiseTests pairwise_tests(const BenchmarkSummary& s, const std::vector<RunRec
     out.table.rows.push_back(std::move(cells));
   }
   return out;
+}
+
+}  // namespace
+
+std::string cost_text(double cost) { return std::isfinite(cost) ? num(cost) : "∞"; }
+
+Table cost_table(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
+                 const std::string& scene, const std::string& length_unit) {
+  const ObjectiveInfo info = objective_info(s.objective);
+  Table t{{"time [s]", "planner", "solved by then",
+           fmt::format("best {} [{}]: median", info.title, with_unit(info.unit, length_unit)),
+           "95 % CI"},
+          {},
+          "rlrrl"};
+  for (double time : cost_checkpoints(s.time_limit))
+    for (const std::string& planner : s.planners) {
+      const std::vector<const RunRecord*> runs = runs_of(records, scene, planner);
+      if (runs.empty()) continue;
+      const CostAt c = cost_at(runs, time);
+      t.rows.push_back(
+          {num(time), planner_label(planner), fmt::format("{}/{}", c.solved, c.runs),
+           cost_text(c.median.median),
+           c.runs >= 2 ? "[" + cost_text(c.median.ci.low) + ", " + cost_text(c.median.ci.high) + "]"
+                       : kDash});
+    }
+  return t;
+}
+
+PairwiseTests cost_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
+                         const std::string& scene, const std::string& length_unit) {
+  const ObjectiveInfo info = objective_info(s.objective);
+  const std::vector<double> times = cost_checkpoints(s.time_limit);
+  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
+  for (std::size_t i = 0; i < s.planners.size(); ++i)
+    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
+      if (s.find(scene, s.planners[i]) == nullptr || s.find(scene, s.planners[j]) == nullptr)
+        continue;
+      std::vector<PairTest> tests;
+      for (double t : times)
+        tests.push_back(
+            cost_test(s.planners[i], s.planners[j], records, scene, t, info, length_unit));
+      pairs.emplace_back(planner_label(s.planners[i]) + " vs " + planner_label(s.planners[j]),
+                         std::move(tests));
+    }
+  std::vector<std::string> columns;
+  for (double t : times) columns.push_back("at " + num(t) + " s");
+  return tabulate(pairs, columns);
+}
+
+PairwiseTests pairwise_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
+                             const std::string& scene, const std::string& length_unit) {
+  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
+  for (std::size_t i = 0; i < s.planners.size(); ++i)
+    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
+      const CellSummary* a = s.find(scene, s.planners[i]);
+      const CellSummary* b = s.find(scene, s.planners[j]);
+      if (a == nullptr || b == nullptr) continue;
+      std::vector<PairTest> tests{success_test(*a, *b, scene)};
+      for (const MetricInfo& info : metric_infos())
+        tests.push_back(metric_test(*a, *b, info, records, scene, s.time_limit, length_unit));
+      pairs.emplace_back(planner_label(a->planner) + " vs " + planner_label(b->planner),
+                         std::move(tests));
+    }
+  std::vector<std::string> columns{"success"};
+  for (const MetricInfo& info : metric_infos()) columns.push_back(info.title);
+  return tabulate(pairs, columns);
 }
 
 std::string pairwise_caption(const PairwiseTests& t) {

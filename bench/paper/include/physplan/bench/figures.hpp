@@ -8,6 +8,8 @@
 //                                runs as dots (failures hollow, at the limit); log axis
 //   figure_success_over_time.svg per scene and overall, the share of runs solved by time t,
 //                                one step line per planner; log time axis up to the limit
+//   figure_cost_over_time.svg    per scene, the median best cost (the --objective) over the runs
+//                                against time with its 95 % CI as a band; log time axis
 //   figure_{success,action,power,smoothness}.svg  the paper's Figs. 5-8: bars with 95 % CIs
 #pragma once
 

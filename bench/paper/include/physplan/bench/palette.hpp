@@ -7,12 +7,12 @@
 
 namespace physplan::bench {
 
-// The paper's five planners have fixed colours (rrt blue, est brown, kpiece red, syclop-rrt
-// orange, syclop-est violet); any other name gets one from a palette, chosen by a hash of the
-// name, so it is the same in every figure and every report.
+// The paper's five planners and SST have fixed colours (rrt blue, est brown, kpiece red,
+// syclop-rrt orange, syclop-est violet, sst green); any other name gets one from a palette,
+// chosen by a hash of the name, so it is the same in every figure and every report.
 std::string planner_colour(const std::string& planner);
-// How the paper writes a planner's name: "rrt" -> "RRT", "syclop-rrt" -> "SyCLoP-RRT"; other
-// names are returned unchanged.
+// How the papers write a planner's name: "rrt" -> "RRT", "syclop-rrt" -> "SyCLoP-RRT", "sst"
+// -> "SST"; other names are returned unchanged.
 std::string planner_label(const std::string& planner);
 
 }  // namespace physplan::bench

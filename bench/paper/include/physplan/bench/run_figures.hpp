@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The figures drawn from every run rather than from the summary's means (figures.hpp lists all
-// figures): the distribution of planning time, and success against time.
+// figures): the distribution of planning time, success against time, best cost against time.
 #pragma once
 
 #include <string>
@@ -29,5 +29,10 @@ void time_distribution_figure(const std::string& file, const BenchmarkSummary& s
 // figure_success_over_time.svg: per scene and overall, the share of runs solved by time t.
 void success_over_time_figure(const std::string& file, const BenchmarkSummary& summary,
                               const std::vector<RunRecord>& records);
+// figure_cost_over_time.svg: per scene, each planner's median best cost under the summary's
+// objective against time over every run (cost_over_time.hpp), with its 95 % CI as a band; log time
+// axis up to the limit. `length_unit` replaces "L" in the axis title.
+void cost_over_time_figure(const std::string& file, const BenchmarkSummary& summary,
+                           const std::vector<RunRecord>& records, const std::string& length_unit);
 
 }  // namespace physplan::bench

@@ -68,6 +68,7 @@ struct BenchmarkSummary {
   std::vector<std::string> planners;  // likewise
   std::vector<CellSummary> cells;     // every scene x planner with runs, then the overall ones
   double time_limit = 0.0;
+  std::string objective;  // of the runs' best cost over time (Config::objective)
   // The cell, or null if it has no runs.
   const CellSummary* find(const std::string& scene, const std::string& planner) const;
 };

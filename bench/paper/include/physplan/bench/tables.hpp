@@ -5,7 +5,8 @@
 //   metrics      per metric and planner over successful runs: n, mean, median, CIs;
 //   rules        per planner, one line: the steps each rule rejected, physics' own stops;
 //   pairwise     per pair of planners: Fisher's exact test on success, Mann-Whitney U on every
-//                metric, Bonferroni over the scene's tests, a one-line reading of each p < 0.05.
+//                metric, Bonferroni over the scene's tests, a one-line reading of each p < 0.05;
+//   cost         the best cost at fixed times per planner (median, CI), with its pairwise tests.
 #pragma once
 
 #include <string>
@@ -32,5 +33,17 @@ PairwiseTests pairwise_tests(const BenchmarkSummary& summary, const std::vector<
                              const std::string& scene, const std::string& length_unit);
 // What the pairwise table's marks and columns mean, for a caption.
 std::string pairwise_caption(const PairwiseTests& tests);
+
+// The best cost over time under the summary's objective (cost_over_time.hpp), at each of
+// cost_checkpoints(): per time and planner, the runs solved by then and the median best cost
+// over every run (a run without a solution by then counted as infinite) with its 95 % CI.
+Table cost_table(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
+                 const std::string& scene, const std::string& length_unit);
+// Per pair of planners and checkpoint, the Mann-Whitney U test on the runs' best costs at that
+// time (infinite where a run has none yet); Bonferroni over this table's tests.
+PairwiseTests cost_tests(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
+                         const std::string& scene, const std::string& length_unit);
+// A cost as the tables write it: num(), "∞" for none yet.
+std::string cost_text(double cost);
 
 }  // namespace physplan::bench
