@@ -58,6 +58,7 @@ CostAt cost_at(const std::vector<const RunRecord*>& runs, double t) {
 std::vector<CostAt> cost_curve(const std::vector<const RunRecord*>& runs, double from, double to,
                                int count) {
   std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(std::max(count, 0)));
   for (int i = 0; i < count; ++i)
     times.push_back(from *
                     std::pow(to / from, count > 1 ? static_cast<double>(i) / (count - 1) : 1.0));

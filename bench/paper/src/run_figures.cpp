@@ -47,7 +47,8 @@ struct Panels {
   Area area(std::size_t p) const {
     const double width = (kFigurePlot.right - kFigurePlot.left + kPanelGap) / kColumns;
     const double left = kFigurePlot.left + static_cast<double>(p % kColumns) * width;
-    const double top = height() - kTopMargin - static_cast<double>(p / kColumns) * kPanelHeight;
+    const std::size_t row = p / kColumns;
+    const double top = height() - kTopMargin - static_cast<double>(row) * kPanelHeight;
     return {left, top - kPanelHeight + 55.0, left + width - kPanelGap, top - 18.0};
   }
 };
@@ -259,9 +260,9 @@ void cost_over_time_figure(const std::string& file, const BenchmarkSummary& s,
                11, R"(fill="#555" class="note")");
   }
   chart.legend(kLegendX, layout.legend_top(), planner_legend(s.planners),
-               {"line: median best cost", "over every run (none yet", "counts as infinite);",
-                "band: its 95 % CI,", "cut at the top;", "from when more than",
-                "half the runs have one", fmt::format("time limit {} s", num(s.time_limit))});
+               {"line: the median best", "cost over every run,", "a run without one yet",
+                "counted as infinite;", "band: its 95 % CI", "(cut at the top)",
+                fmt::format("time limit {} s", num(s.time_limit))});
   chart.save(file);
 }
 

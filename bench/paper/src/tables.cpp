@@ -221,6 +221,7 @@ PairwiseTests cost_tests(const BenchmarkSummary& s, const std::vector<RunRecord>
       if (s.find(scene, s.planners[i]) == nullptr || s.find(scene, s.planners[j]) == nullptr)
         continue;
       std::vector<PairTest> tests;
+      tests.reserve(times.size());
       for (double t : times)
         tests.push_back(
             cost_test(s.planners[i], s.planners[j], records, scene, t, info, length_unit));
@@ -228,6 +229,7 @@ PairwiseTests cost_tests(const BenchmarkSummary& s, const std::vector<RunRecord>
                          std::move(tests));
     }
   std::vector<std::string> columns;
+  columns.reserve(times.size());
   for (double t : times) columns.push_back("at " + num(t) + " s");
   return tabulate(pairs, columns);
 }
