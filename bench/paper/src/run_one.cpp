@@ -4,6 +4,7 @@
 // metrics and run 0's picture from that execution; and what every run of a scene shares
 // (prepare_scenes).
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "physplan/bench/pictures.hpp"
 #include "physplan/bench/resimulation.hpp"
 #include "physplan/bench/runner.hpp"
+#include "physplan/cost.hpp"
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/planners/registry.hpp"
@@ -40,12 +42,24 @@ ParameterMap planner_parameters(const Config& config, const physics::Scene& scen
   return p;
 }
 
+// The best cost over time of a successful run: an optimising planner's improvements (its own
+// costs, which are the metrics of their replays: tests/planners/test_sst.cpp), or the one
+// solution of a planner that stops at its first, at its planning time.
+std::vector<RunRecord::CostSample> best_cost_over_time(const PlannerResult& result,
+                                                       double replayed_cost) {
+  std::vector<RunRecord::CostSample> series;
+  for (const CostImprovement& c : result.improvements)
+    series.push_back({c.cost, c.iterations, c.seconds});
+  if (series.empty())
+    series.push_back({replayed_cost, result.counters.iterations, result.counters.total_seconds});
+  return series;
+}
+
 }  // namespace
 
 ParameterMap planner_settings(const Config& config, const std::string& planner) {
   ParameterMap p = config.planner_settings;
-  if (!config.objective.empty() && has_planner(planner) && planner_entry(planner).optimizes)
-    p["objective"] = config.objective;
+  if (has_planner(planner) && planner_entry(planner).optimizes) p["objective"] = config.objective;
   return p;
 }
 
@@ -119,8 +133,11 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   const ReplayReport planned = replay(problem, path, ReplayMode::kChained, &executed);
   r.replay_reaches_goal = planned.all_steps_valid && planned.reaches_goal;
   r.replay_error = planned.max_state_error;
+  std::optional<double> replayed_cost;  // the objective's metric of the replay
   if (!path.empty()) {
-    const metrics::Summary m = metrics::summarize(metrics::trajectory(path, executed));
+    const metrics::Trajectory replayed = metrics::trajectory(path, executed);
+    replayed_cost = metrics::measure(parse_objective(config.objective, "objective"), replayed);
+    const metrics::Summary m = metrics::summarize(replayed);
     r.action = m.action;
     r.power = m.power;
     r.smoothness = m.smoothness;
@@ -140,6 +157,7 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
     if (!checked.all_steps_valid) r.broken_rule = checking_rules.set.last_rejection().rule;
   }
   r.success = result.status == Status::kExact && r.replay_reaches_goal && r.rules_respected;
+  if (r.success) r.best_cost = best_cost_over_time(result, *replayed_cost);
 
   if (!picture_file.empty()) try {
       const PictureStyle style{planner_label(job.planner) + " on " + r.scene + ", run 0",
