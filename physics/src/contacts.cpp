@@ -130,7 +130,7 @@ struct ContactGenerator::Impl {
   std::vector<BodyPose> poses;                             // per slot
   std::vector<char> queried;                               // per slot, during pairs()
   std::vector<std::uint64_t> candidates;                   // pair_key()s, during pairs()
-  std::vector<int> all_slots, all_touched;                 // scratch of collide()
+  std::vector<int> all_slots, all_touching;                // scratch of collide()
   int querying = 0;                                        // the slot whose box is being looked up
 
   void move(int slot, const BodyPose& pose) {
@@ -163,7 +163,7 @@ struct ContactGenerator::Impl {
     return false;
   }
 
-  int pairs(std::span<const int> slots, std::vector<Contact>& out, std::vector<int>& touched,
+  int pairs(std::span<const int> slots, std::vector<Contact>& out, std::vector<int>& touching,
             const ContactGenerator& generator) {
     // Step 1: the candidate pairs, from the two trees, in collide()'s order.
     candidates.clear();
@@ -195,9 +195,9 @@ struct ContactGenerator::Impl {
         bad = narrow(a, *movable[s].geometry, poses[s], f.id, *f.shape.geometry, f.pose, out);
       }
       unsound += bad;
-      if (bad == 0 && out.size() == found) continue;
-      touched.push_back(static_cast<int>(s));
-      if (with_movable) touched.push_back(static_cast<int>(other));
+      if (!with_movable || (bad == 0 && out.size() == found)) continue;
+      touching.push_back(static_cast<int>(s));
+      touching.push_back(static_cast<int>(other));
     }
     return unsound;
   }
@@ -301,8 +301,8 @@ ContactGenerator::~ContactGenerator() = default;
 void ContactGenerator::move(int slot, const BodyPose& pose) { impl_->move(slot, pose); }
 
 int ContactGenerator::collide_pairs(std::span<const int> queried, std::vector<Contact>& out,
-                                    std::vector<int>& touched) {
-  return impl_->pairs(queried, out, touched, *this);
+                                    std::vector<int>& touching) {
+  return impl_->pairs(queried, out, touching, *this);
 }
 
 void ContactGenerator::collide_floor(int slot, std::vector<Contact>& out) const {
@@ -317,8 +317,8 @@ int ContactGenerator::collide(std::span<const BodyPose> poses, std::vector<Conta
     m.all_slots[s] = static_cast<int>(s);
     m.move(m.all_slots[s], poses[s]);
   }
-  m.all_touched.clear();
-  const int unsound = m.pairs(m.all_slots, out, m.all_touched, *this);
+  m.all_touching.clear();
+  const int unsound = m.pairs(m.all_slots, out, m.all_touching, *this);
   for (int s : m.all_slots) m.floor(s, id_of_slot(s), out);
   return unsound;
 }

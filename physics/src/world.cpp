@@ -173,8 +173,13 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   const std::size_t slots = bodies_.size();
   resting_.assign(slots, 0);
   frozen_.assign(slots, 0);
-  touched_.assign(slots, 0);
   freeze_queued_.assign(slots, 0);
+  group_next_.assign(slots, -1);
+  looking_.assign(slots, 0);
+  still_.assign(slots, 0);
+  group_still_.assign(slots, 0);
+  parent_.assign(slots, 0);
+  group_head_.assign(slots, -1);
   awake_.resize(slots);  // nothing found resting yet: the first write queries every slot
   std::iota(awake_.begin(), awake_.end(), 0);
   write_state(initial_state());
@@ -260,8 +265,8 @@ void World::write_state(StateView x) {
     written_.push_back(static_cast<int>(slot));
   }
   // Step 2: the contacts and who rests, querying the slots written and those awake: a slot
-  // neither written nor awake rests where it rested, and touches nothing unless a queried
-  // slot touches it (see step()).
+  // neither written nor awake rests where it rested, in a group that stays as it was unless a
+  // member was written or a queried slot touches one (see step()).
   queried_.clear();
   std::set_union(written_.begin(), written_.end(), awake_.begin(), awake_.end(),
                  std::back_inserter(queried_));
@@ -300,6 +305,27 @@ Real World::friction(int a, int b) const {
   return mu_[index(a) * n + index(b)];
 }
 
+void World::look_at(int slot) {
+  // A slot in a resting group brings the whole group at once: group_next_ cycles through it.
+  int member = slot;
+  do {
+    if (looking_[static_cast<std::size_t>(member)] == 0) {
+      looking_[static_cast<std::size_t>(member)] = 1;
+      looked_at_.push_back(member);
+    }
+    member = group_next_[static_cast<std::size_t>(member)];
+  } while (member >= 0 && member != slot);
+}
+
+int World::group_of(int slot) {
+  while (parent_[static_cast<std::size_t>(slot)] != slot) {  // path halving
+    int& parent = parent_[static_cast<std::size_t>(slot)];
+    parent = parent_[static_cast<std::size_t>(parent)];
+    slot = parent;
+  }
+  return slot;
+}
+
 void World::find_contacts(std::span<const int> queried) {
   // Step 1: the queried slots' poses, from ODE into the broad phase (the one conversion between
   // the simulator's pose, a position and a 3 x 4 row-major rotation, and FCL's).
@@ -311,45 +337,92 @@ void World::find_contacts(std::span<const int> queried) {
     pose.linear() << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
     contacts_gen_.move(slot, pose);
   }
-  // Step 2: every pair with a queried slot in it. Two resting slots that have not moved do not
-  // touch: each touched nothing but the floor when it was found resting, and neither moved since.
-  contacts_.clear();
-  touched_slots_.clear();
-  const int unsound = contacts_gen_.collide_pairs(queried, contacts_, touched_slots_);
-  for (int slot : touched_slots_) touched_[static_cast<std::size_t>(slot)] = 1;
-  // Step 3: in slot order, the queried slots and the resting ones just touched: the floor
-  // contacts, and whether the slot rests during the next step (then its floor contacts do not
-  // act and are not listed). A resting slot untouched rests on, and is not looked at.
-  visit_.assign(queried.begin(), queried.end());
-  for (int slot : touched_slots_)
-    if (resting_[static_cast<std::size_t>(slot)] != 0) visit_.push_back(slot);
-  if (visit_.size() > queried.size()) {
-    std::sort(visit_.begin(), visit_.end());
-    visit_.erase(std::unique(visit_.begin(), visit_.end()), visit_.end());
-  }
-  next_awake_.clear();
-  for (int slot : visit_) {
+  // Step 2: the slots looked at: the queried ones, with the whole resting group of any of them
+  // that rested (a written slot leaves its group, which is looked at again).
+  looked_at_.clear();
+  for (int slot : queried) look_at(slot);
+  // Step 3: every pair with a slot looked at in it, in collide()'s order. A resting group that
+  // one of them touches is looked at too, and the pairs asked again with it in: resting groups
+  // never touch each other, so this happens at most once (contact by contact, without the
+  // groups' cycles, it would find the same members in as many rounds as a group is long). A
+  // pair of two slots not looked at is not asked: both rest in groups that did not move, so
+  // they touch as they did (not at all unless in one group), and their contacts do not act.
+  int unsound = 0;
+  std::size_t asked = 0;
+  do {
+    std::sort(looked_at_.begin(), looked_at_.end());
+    asked = looked_at_.size();
+    contacts_.clear();
+    touching_.clear();
+    unsound = contacts_gen_.collide_pairs(looked_at_, contacts_, touching_);
+    for (int slot : touching_)
+      if (looking_[static_cast<std::size_t>(slot)] == 0) look_at(slot);
+  } while (looked_at_.size() > asked);
+  // Step 4: in slot order, the floor contacts, and which slots are still.
+  for (int slot : looked_at_) {
     const auto s = static_cast<std::size_t>(slot);
     const std::size_t first_floor = contacts_.size();
     contacts_gen_.collide_floor(slot, contacts_);
-    const bool rest = scene_.world.sleep_resting_bodies && slot > 0 && touched_[s] == 0 &&
-                      contacts_.size() > first_floor && is_still(slot);
-    resting_[s] = rest ? 1 : 0;
-    if (rest) {
-      contacts_.resize(first_floor);
+    still_[s] = scene_.world.sleep_resting_bodies && slot > 0 && contacts_.size() > first_floor &&
+                        is_still(slot)
+                    ? 1
+                    : 0;
+    parent_[s] = slot;
+  }
+  // Step 5: the groups (union-find over the touching pairs, all of them between slots looked
+  // at), and whether each is still throughout.
+  for (std::size_t k = 0; k < touching_.size(); k += 2) {
+    const int a = group_of(touching_[k]), b = group_of(touching_[k + 1]);
+    parent_[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  }
+  for (int slot : looked_at_) {
+    const auto root = static_cast<std::size_t>(group_of(slot));
+    group_still_[root] = 1;
+    group_head_[root] = -1;
+  }
+  for (int slot : looked_at_)
+    if (still_[static_cast<std::size_t>(slot)] == 0)
+      group_still_[static_cast<std::size_t>(group_of(slot))] = 0;
+  // Step 6: who rests during the next step; resting groups are linked into their cycles.
+  next_awake_.clear();
+  bool any_rest = false;
+  for (int slot : looked_at_) {
+    const auto s = static_cast<std::size_t>(slot);
+    looking_[s] = 0;
+    const auto root = static_cast<std::size_t>(group_of(slot));
+    resting_[s] = group_still_[root];
+    if (resting_[s] != 0) {
+      any_rest = true;
+      int& head = group_head_[root];
+      if (head < 0) {
+        head = slot;
+        group_next_[s] = slot;
+      } else {
+        group_next_[s] = group_next_[static_cast<std::size_t>(head)];
+        group_next_[static_cast<std::size_t>(head)] = slot;
+      }
       if (frozen_[s] == 0 && freeze_queued_[s] == 0) {
         freeze_queued_[s] = 1;
         to_freeze_.push_back(slot);
       }
       continue;
     }
+    group_next_[s] = -1;
     next_awake_.push_back(slot);
     if (frozen_[s] != 0) {  // woken: ODE integrates it again from the next step
       frozen_[s] = 0;
       dBodyEnable(bodies_[s]);
     }
   }
-  for (int slot : touched_slots_) touched_[static_cast<std::size_t>(slot)] = 0;
+  // Step 7: a resting body's contacts do not act (it sits the step out): not listed.
+  if (any_rest) {
+    auto rests = [&](int who) {
+      if (who == kRobotId || who == kFloorId) return false;  // the robot never rests
+      const int slot = slot_of_scene_body_[static_cast<std::size_t>(who)];
+      return slot >= 0 && resting_[static_cast<std::size_t>(slot)] != 0;
+    };
+    std::erase_if(contacts_, [&](const Contact& c) { return rests(c.a) || rests(c.b); });
+  }
   awake_.swap(next_awake_);
   degenerate_ = written_degenerate_ || unsound > 0;
 }

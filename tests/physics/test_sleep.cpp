@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Sleeping bodies (World::step): a resting body stays exactly still and is not looked at until
-// something touches it, then wakes, and so does what it touches in turn; the contacts found for
-// the bodies awake only equal those of a full query; and propagation stays exact, bit for bit,
-// with bodies asleep: the same stored state and control give the same bits in a fresh world, in
-// one go or split, with or without a trajectory.
+// Sleeping bodies (World::step): a resting body, alone or in a still group, stays exactly still
+// and is not looked at until something that moves touches its group, then the group wakes
+// together; the contacts found for the bodies awake only equal those of a full query, and who
+// rests is who rests in a world given the same state afresh; and propagation stays exact, bit
+// for bit, with bodies asleep: the same stored state and control give the same bits in a fresh
+// world, in one go or split, with or without a trajectory.
 #include <cstring>
 #include <span>
 #include <string>
@@ -29,34 +30,58 @@ bool same_bits(const Real* a, const Real* b, std::size_t n) {
   return std::memcmp(a, b, n * sizeof(Real)) == 0;
 }
 
-// The room of the physics tests with two 20-unit cubes on the x axis, 5 apart: "a" at x = 0
-// (scene body 4, slot 1), "b" at x = 25 (scene body 5, slot 2).
-pp::Scene room_with_two_cubes() {
-  const std::string text =
+// The room of the physics tests with 20-unit cubes of mass 0.5 on the x axis at the given x,
+// named a, b, c, ... (scene bodies 4, 5, ..., slots 1, 2, ...).
+pp::Scene room_with_cubes(const std::vector<double>& xs) {
+  std::string text =
       "length_unit: mm\n"
       "world: {friction: {default: 0.15, pairs: [{between: [robot, floor], mu: 0}]}}\n"
       "robot: {radius: 10, mass: 1, start: [-40, 0]}\n"
       "goal: {position: [100, 100], radius: 10}\n"
       "bodies:\n" +
-      std::string(physplan::testing_support::kRoomWalls) +
-      "  - {name: a, shape: box, size: [20, 20, 20], pose: [0, 0, 0], mass: 0.5, category: free}\n"
-      "  - {name: b, shape: box, size: [20, 20, 20], pose: [25, 0, 0], mass: 0.5, "
-      "category: free}\n";
+      std::string(physplan::testing_support::kRoomWalls);
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    text += "  - {name: " + std::string(1, static_cast<char>('a' + i)) +
+            ", shape: box, size: [20, 20, 20], pose: [" + std::to_string(xs[i]) +
+            ", 0, 0], mass: 0.5, category: free}\n";
   return pp::parse_scene(text, "room.yaml");
 }
 
-bool touch(const pp::World& w, int who, int other) {
-  for (const pp::Contact& c : w.contacts())
+// Two cubes 5 apart: "a" at x = 0 (scene body 4, slot 1), "b" at x = 25 (scene body 5, slot 2).
+pp::Scene room_with_two_cubes() { return room_with_cubes({0, 25}); }
+
+// Every contact at the world's current configuration, by a full query of every pair (resting
+// bodies included), in collide()'s order.
+std::vector<pp::Contact> full_query(const pp::World& w, const pp::ContactGenerator& all) {
+  std::vector<pp::BodyPose> poses(static_cast<std::size_t>(w.slot_count()));
+  for (int s = 0; s < w.slot_count(); ++s) {
+    const dReal* p = dBodyGetPosition(w.ode_body(s));
+    const dReal* r = dBodyGetRotation(w.ode_body(s));
+    pp::BodyPose& pose = poses[static_cast<std::size_t>(s)];
+    pose = pp::BodyPose::Identity();
+    pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+    pose.linear() << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  }
+  std::vector<pp::Contact> out;
+  all.collide(poses, out);
+  return out;
+}
+
+bool touch_in(std::span<const pp::Contact> contacts, int who, int other) {
+  for (const pp::Contact& c : contacts)
     if ((c.a == who && c.b == other) || (c.a == other && c.b == who)) return true;
   return false;
 }
 
-// A chain of random controls from the start, as a planner's tree would grow it; every state
-// it passes through (one per propagation end) is returned.
-std::vector<std::vector<Real>> random_nodes(pp::PushSystem& system, std::uint64_t seed, int n) {
+bool touch(const pp::World& w, int who, int other) { return touch_in(w.contacts(), who, other); }
+
+// A chain of random controls from the start (or `root`), as a planner's tree would grow it;
+// every state it passes through (one per propagation end) is returned.
+std::vector<std::vector<Real>> random_nodes(pp::PushSystem& system, std::uint64_t seed, int n,
+                                            std::vector<Real> root = {}) {
   physplan::Rng rng(seed);
   const physplan::Problem problem = system.problem();
-  std::vector<std::vector<Real>> nodes = {system.start()};
+  std::vector<std::vector<Real>> nodes = {root.empty() ? system.start() : root};
   std::vector<Real> u(2), y(system.start().size());
   for (int i = 0; i < n; ++i) {
     const std::vector<Real> from = nodes[rng.uniform_int(0, nodes.size() - 1)];
@@ -79,7 +104,8 @@ TEST(Sleep, ARestingCubeSleepsUntilTouchedAndWakesWhatItTouches) {
   bool a_woke = false, b_woke = false;
   for (int i = 0; i < 60 && !b_woke; ++i) {
     const bool a_touched = touch(w, pp::kRobotId, 4), b_touched = touch(w, 4, 5);
-    // A body rests at a configuration exactly when nothing touches it (they are still and flat).
+    // A body rests at a configuration exactly when nothing touches it: what touches it here
+    // moves (the robot, or a pushed cube).
     EXPECT_EQ(w.resting(1), !a_touched && !a_woke) << "step " << i;
     EXPECT_EQ(w.resting(2), !b_touched) << "step " << i;
     a_woke = a_woke || a_touched;
@@ -103,36 +129,78 @@ TEST(Sleep, ARestingCubeSleepsUntilTouchedAndWakesWhatItTouches) {
   EXPECT_GT(x[2 * kDim], 25.0);  // and b moved off
 }
 
-TEST(Sleep, ContactsOfTheBodiesAwakeEqualAFullQuery) {
-  // After every step, the contacts found for the bodies awake only (a few tree lookups each)
-  // equal those of a full query of every pair, less the floor contacts of the resting bodies,
-  // in the same order, bit for bit.
-  pp::PushSystem system(pp::load_scene(kScenes + "/clutter/clutter-20.yaml"));
-  const std::vector<std::vector<Real>> nodes = random_nodes(system, kSeed, 40);
+TEST(Sleep, AStillGroupSleepsTogetherAndWakesTogether) {
+  // Three cubes in a row, each 1e-4 deep into the next (a at 0, b at 20, c at 40: slots 1-3),
+  // and a fourth (d, slot 4) leaning on the west wall: every one of them is still, so all four
+  // rest, although each touches something besides the floor. The robot, pushed along +x, reaches
+  // a: at that configuration a, b and c wake together, c though nothing moving touches it; d,
+  // alone with its wall, sleeps on.
+  pp::World w(room_with_cubes({0, 25, 50, -100}));
+  const pp::ContactGenerator all(w.scene());
+  std::vector<Real> start = w.initial_state();
+  start[2 * kDim] = 20.0 - 1e-4;
+  start[3 * kDim] = 40.0 - 2e-4;
+  start[4 * kDim] = -139.0 - 1e-4;  // the west wall's inner face is at x = -149
+  w.write_state(start);
+  const std::vector<pp::Contact> at_start = full_query(w, all);
+  ASSERT_TRUE(touch_in(at_start, 4, 5));
+  ASSERT_TRUE(touch_in(at_start, 5, 6));
+  ASSERT_TRUE(touch_in(at_start, 7, 2));  // d and the west wall (scene body 2)
+  for (int slot = 1; slot <= 4; ++slot) ASSERT_TRUE(w.resting(slot)) << "slot " << slot;
+  EXPECT_TRUE(w.contacts().size() == 1 && w.contacts()[0].a == pp::kRobotId);  // the robot's floor
+  std::vector<Real> x(start.size());
+  bool woke = false;
+  int woke_at = -1;
+  for (int i = 0; i < 100 && !woke; ++i) {
+    ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk) << "step " << i;
+    w.read_state(x);
+    // Asleep, a body's 13 numbers are exactly those it fell asleep with.
+    for (int slot = 1; slot <= 4; ++slot) {
+      EXPECT_TRUE(same_bits(&x[slot * kDim], &start[slot * kDim], kDim))
+          << "step " << i << " slot " << slot;
+    }
+    woke = touch_in(full_query(w, all), pp::kRobotId, 4);
+    for (int slot = 1; slot <= 3; ++slot) EXPECT_EQ(w.resting(slot), !woke) << "step " << i;
+    EXPECT_TRUE(w.resting(4)) << "step " << i;
+    if (woke) woke_at = i;
+  }
+  ASSERT_TRUE(woke);
+  EXPECT_TRUE(touch(w, 5, 6));  // woken, the group's contacts act again
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk);
+  w.read_state(x);
+  EXPECT_GT(x[3 * kDim], 40.0) << "c, pushed through b, moved off (woke at step " << woke_at << ")";
+  EXPECT_TRUE(w.resting(4));
+  EXPECT_TRUE(same_bits(&x[4 * kDim], &start[4 * kDim], kDim));
+}
+
+namespace {
+
+// After every step of random pushes from every 4th of `nodes`: the contacts found for the bodies
+// awake only (a few tree lookups each) equal those of a full query of every pair, less the
+// contacts of the resting bodies, in the same order, bit for bit; and who rests is who rests in
+// a world given the same state afresh (every body written, every pair queried). Counts what it
+// saw: resting bodies, and contacts of a resting body with a wall or another body.
+void expect_incremental_equals_afresh(const pp::Scene& scene,
+                                      const std::vector<std::vector<Real>>& nodes,
+                                      int& resting_seen, int& resting_in_groups) {
+  pp::PushSystem system(scene), afresh(scene);
   pp::World& w = system.world();
-  const pp::ContactGenerator full(system.scene());
-  std::vector<pp::BodyPose> poses(static_cast<std::size_t>(w.slot_count()));
-  std::vector<pp::Contact> all;
+  const pp::ContactGenerator full(scene);
   physplan::Rng rng(kSeed + 1);
-  int resting_seen = 0;
+  std::vector<Real> x(static_cast<std::size_t>(w.state_dimension()));
+  auto rests = [&](int who) {
+    return who != pp::kFloorId && system.state_offset(who) > 0 &&  // the robot: -1 and 0
+           w.resting(system.state_offset(who) / kDim);
+  };
   for (std::size_t n = 0; n < nodes.size(); n += 4) {
     w.write_state(nodes[n]);
     const Real fx = rng.uniform(-10.0, 10.0), fy = rng.uniform(-10.0, 10.0);
-    for (int i = 0; i < 20; ++i) {
+    for (int i = 0; i < 40; ++i) {
       if (w.step(fx, fy) != pp::StepResult::kOk) break;
-      for (int s = 0; s < w.slot_count(); ++s) {
-        const dReal* p = dBodyGetPosition(w.ode_body(s));
-        const dReal* r = dBodyGetRotation(w.ode_body(s));
-        pp::BodyPose& pose = poses[static_cast<std::size_t>(s)];
-        pose = pp::BodyPose::Identity();
-        pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-        pose.linear() << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-      }
-      full.collide(poses, all);
-      std::erase_if(all, [&](const pp::Contact& c) {
-        const int slot = system.state_offset(c.a) / kDim;  // c.a is never fixed: a slot
-        return c.b == pp::kFloorId && c.a != pp::kRobotId && w.resting(slot);
-      });
+      std::vector<pp::Contact> all = full_query(w, full);
+      for (const pp::Contact& c : all)
+        resting_in_groups += c.b != pp::kFloorId && rests(c.a) ? 1 : 0;
+      std::erase_if(all, [&](const pp::Contact& c) { return rests(c.a) || rests(c.b); });
       for (int s = 1; s < w.slot_count(); ++s) resting_seen += w.resting(s) ? 1 : 0;
       ASSERT_EQ(all.size(), w.contacts().size()) << "node " << n << " step " << i;
       for (std::size_t k = 0; k < all.size(); ++k) {
@@ -141,9 +209,42 @@ TEST(Sleep, ContactsOfTheBodiesAwakeEqualAFullQuery) {
                     a.normal == b.normal)
             << "node " << n << " step " << i << " contact " << k;
       }
+      w.read_state(x);
+      std::vector<Real> everything_moved = x;
+      for (std::size_t k = 0; k < x.size(); k += kDim) everything_moved[k] += 1.0;
+      afresh.world().write_state(everything_moved);
+      afresh.world().write_state(x);
+      for (int s = 0; s < w.slot_count(); ++s)
+        EXPECT_EQ(w.resting(s), afresh.world().resting(s))
+            << "node " << n << " step " << i << " slot " << s;
     }
   }
+}
+
+}  // namespace
+
+TEST(Sleep, ContactsOfTheBodiesAwakeEqualAFullQuery) {
+  // On clutter-20 from a random tree (lone bodies asleep, woken by pushes), and in a row of
+  // cubes that start in resting groups (a-b-c and e-f, each 1e-4 deep into the next; d on the
+  // west wall) pushed about by the robot.
+  int resting_seen = 0, resting_in_groups = 0;
+  const pp::Scene clutter = pp::load_scene(kScenes + "/clutter/clutter-20.yaml");
+  pp::PushSystem grown(clutter);
+  expect_incremental_equals_afresh(clutter, random_nodes(grown, kSeed, 40), resting_seen,
+                                   resting_in_groups);
   EXPECT_GT(resting_seen, 0);
+
+  const pp::Scene row = room_with_cubes({0, 25, 50, -100, 80, 110});
+  pp::PushSystem pushed(row);
+  std::vector<Real> start = pushed.start();
+  start[2 * kDim] = 20.0 - 1e-4;
+  start[3 * kDim] = 40.0 - 2e-4;
+  start[4 * kDim] = -139.0 - 1e-4;  // the west wall's inner face is at x = -149
+  start[6 * kDim] = 100.0 - 1e-4;
+  resting_in_groups = 0;
+  expect_incremental_equals_afresh(row, random_nodes(pushed, kSeed, 40, start), resting_seen,
+                                   resting_in_groups);
+  EXPECT_GT(resting_in_groups, 0);
 }
 
 TEST(Sleep, ReplayIsExactWithSleepingBodies) {

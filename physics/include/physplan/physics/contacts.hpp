@@ -87,14 +87,15 @@ class ContactGenerator {
   // collide() in parts, for a world where most bodies stay where they are: collide() is move()
   // of every slot, collide_pairs() of all slots, then collide_floor() of each slot in order.
   //   move(slot, pose): the slot's pose, and its box in the broad phase (a few tree nodes).
-  //   collide_pairs(queried, out, touched): appends the contacts of every pair with at least one
-  //     slot in `queried` (ascending), in collide()'s order; appends to `touched` both slots
-  //     (movable participants only) of every such pair that touches, soundly or not. Pairs of
-  //     two slots outside `queried` are not looked at. Returns the unsound contacts left out.
+  //   collide_pairs(queried, out, touching): appends the contacts of every pair with at least
+  //     one slot in `queried` (ascending), in collide()'s order; appends to `touching` both
+  //     slots, one after the other, of every such pair of two slots (the robot or movable
+  //     bodies) that touches, soundly or not. Pairs of two slots outside `queried` are not
+  //     looked at. Returns the unsound contacts left out.
   //   collide_floor(slot, out): appends the slot's floor contacts.
   void move(int slot, const BodyPose& pose);
   int collide_pairs(std::span<const int> queried, std::vector<Contact>& out,
-                    std::vector<int>& touched);
+                    std::vector<int>& touching);
   void collide_floor(int slot, std::vector<Contact>& out) const;
 
  private:

@@ -107,27 +107,34 @@ class World {
   // one contact joint per contact in contacts(), the solver, canonical quaternions; then the
   // contacts at the new configuration. Returns what happened (StepResult).
   //
-  // Resting bodies sleep (when scene.world.sleep_resting_bodies). A movable body (not the
-  // robot) *rests* at a configuration when it is slower than 1e-3 units/s and 1e-3 rad/s,
-  // upright, stands on the floor, and touches nothing else (no contact with the robot, a fixed
-  // body or a movable body, sound or not). A body that rests at the start of a step sits that
-  // step out: its velocities are set to exactly zero, ODE does not integrate it (disabled) nor
-  // solve its floor contacts. Left to ODE it would creep by less than a micro-unit a step (its
-  // contacts are springs); frozen, it costs nothing. It stays frozen, step after step, until
-  // something touches it: when a contact with it appears at the configuration a step (or a
-  // state write) ends in, it is awake for the next step, and so is whatever then touches it
-  // (waking spreads one contact a step, as motion does). The rule reads only the state and the
-  // contacts at it, so propagation stays deterministic and "write the state, step" a function
-  // of the state. What a sleeping body costs a step: nothing of FCL (pairs of two resting bodies
-  // are never queried: neither moved since each was found touching nothing), nothing of ODE
+  // Resting bodies sleep (when scene.world.sleep_resting_bodies), in groups. At a
+  // configuration, a movable body (not the robot) is *still* when it is slower than 1e-3
+  // units/s and 1e-3 rad/s, upright, and stands on the floor. Two slots (the robot or movable
+  // bodies) *touch* when FCL finds a contact between them, sound or not; a *group* is a set of
+  // slots connected by touching (fixed bodies and the floor join nothing: a body may lean on a
+  // wall). A body *rests* when every member of its group is still: so a group with the robot in
+  // it never rests, and neither does one with a body in motion. A resting body sits the next
+  // step out: its velocities are set to exactly zero, ODE does not integrate it (disabled), and
+  // none of its contacts act (not listed). It stays frozen, step after step, while its group
+  // stays as it is. When, at the configuration a step or a state write ends in, a member of a
+  // resting group is written or a contact appears between a member and a slot outside the group,
+  // the whole group is looked at again at that configuration, with whatever touches it: the
+  // members all wake together (something in their new group moves) or all rest on (joined by
+  // the bodies that came to rest against them). Left to ODE, still bodies would creep by less
+  // than a micro-unit a step (contacts are springs); frozen, they cost nothing. The rule reads
+  // only the state and the contacts at it, so propagation stays deterministic and "write the
+  // state, step" a function of the state. What a sleeping body costs a step: nothing of FCL
+  // (resting groups never touch each other, and none of their members moved), nothing of ODE
   // but a skipped list entry, no state write.
+  // Groups, not single bodies: a body pushed against another one or a wall comes to rest there,
+  // and one rule for lone bodies only would keep it awake, at full cost, for the rest of a run.
   //
   // A degenerate world (see degenerate()), or a force that is not finite, is not given to ODE:
   // the step is refused (StepResult::kRefused) and the world stays as it is.
   StepResult step(Real fx, Real fy);
   // The contacts at the current configuration that act during the next step: every contact of
-  // a body awake; a resting body's floor contacts do not act (it sits the step out) and are not
-  // listed. A resting body has no other contacts.
+  // a body awake. A resting body's contacts (with the floor, fixed bodies and its own group) do
+  // not act (it sits the step out) and are not listed; it touches nothing awake.
   std::span<const Contact> contacts() const { return contacts_; }
   // The slots whose 13 numbers the last step() changed (those integrated and those just frozen),
   // in no particular order; empty after a refused step.
@@ -144,8 +151,8 @@ class World {
   bool degenerate() const { return degenerate_; }
   // Whether slot's body rests at the current configuration: it sits out the next step.
   bool resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
-  // Whether slot's body is frozen: it sat out the last step and has not been touched or
-  // written since.
+  // Whether slot's body is frozen: it sat out the last step and has not been woken or written
+  // since.
   bool was_resting(int slot) const { return frozen_[static_cast<std::size_t>(slot)] != 0; }
 
   dWorldID ode_world() const { return world_; }
@@ -155,7 +162,9 @@ class World {
   // The contacts and who rests, after the `queried` slots (ascending) moved or were written
   // (see step()).
   void find_contacts(std::span<const int> queried);
-  bool is_still(int slot) const;              // slow and upright (the rest of the rule is contacts)
+  void look_at(int slot);         // the slot, and the members of the resting group it was in
+  int group_of(int slot);         // the union-find root of the slot's group, during find_contacts()
+  bool is_still(int slot) const;  // slow and upright (the rest of the rule is contacts)
   bool holds(int slot, const Real* s) const;  // the slot's 13 numbers are s's, bit for bit
   Real friction(int a, int b) const;
   static void set_canonical_quaternion(dBodyID body, const dReal* q);
@@ -169,12 +178,16 @@ class World {
   std::vector<dBodyID> body_of_scene_body_;  // per scene body; null for fixed ones
   std::vector<int> slot_of_scene_body_;      // per scene body; -1 for fixed ones
   // Sleeping (see step()), per slot: rests at the current configuration; frozen (disabled in
-  // ODE, velocities zero); queued to be frozen at the next step.
+  // ODE, velocities zero); queued to be frozen at the next step; the next member of its resting
+  // group (a cycle through the group; -1 for a slot in none).
   std::vector<char> resting_, frozen_, freeze_queued_;
+  std::vector<int> group_next_;
   std::vector<int> awake_, to_freeze_, moved_;  // see awake_slots(), step(), moved_slots()
-  // Scratch of find_contacts() and step().
-  std::vector<char> touched_;
-  std::vector<int> touched_slots_, visit_, next_awake_, stepped_, written_, queried_;
+  // Scratch of find_contacts() and step(), per slot: looked at; still; union-find parent; of a
+  // group's root, whether all of it is still and its first resting member.
+  std::vector<char> looking_, still_, group_still_;
+  std::vector<int> parent_, group_head_;
+  std::vector<int> looked_at_, touching_, next_awake_, stepped_, written_, queried_;
   bool degenerate_ = false;          // see degenerate()
   bool written_degenerate_ = false;  // write_state could not write some body
   int substeps_ = 1;
