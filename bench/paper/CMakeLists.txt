@@ -14,7 +14,7 @@ physplan_add_module(bench
     # the report (report.hpp lists its outputs)
     src/report.cpp src/summary.cpp src/tables.cpp src/format.cpp src/palette.cpp
     src/scene_info.cpp src/summary_markdown.cpp src/runs_csv.cpp src/ompl_log.cpp src/chart.cpp
-    src/figures.cpp src/run_figures.cpp src/resimulation.cpp src/pictures.cpp src/page.cpp
+    src/figures.cpp src/run_figures.cpp src/scaling.cpp src/resimulation.cpp src/pictures.cpp src/page.cpp
   PUBLIC_DEPS physplan::physplan nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE_DEPS CLI11::CLI11)
 # The source tree's scenes: the last place a scene's name is looked up (runner.hpp).

@@ -21,6 +21,7 @@
 #include "physplan/bench/pictures.hpp"
 #include "physplan/bench/report.hpp"
 #include "physplan/bench/runs_csv.hpp"
+#include "physplan/bench/scaling.hpp"
 #include "physplan/physics/push_system.hpp"
 #include "physplan/physics/scene_svg.hpp"
 
@@ -591,6 +592,29 @@ TEST(Pictures, SolutionShowsTreePathStartAndGoal) {
   EXPECT_NE(read(dir.file("empty.svg")).find("no tree · no solution"), std::string::npos);
 }
 
+// --- Scaling ----------------------------------------------------------------------------------
+
+TEST(Scaling, OnlyForScenesThatDifferInTheirNumberOfMovableBodies) {
+  auto scaling_of = [](const std::vector<std::string>& names, const std::string& folder) {
+    Config c;
+    BenchmarkSummary s;
+    for (const std::string& n : names) c.scenes.push_back({n, kScenes + folder + n + ".yaml", ""});
+    s.scenes = names;
+    return scaling_scenes(s, load_scene_infos(c, names));
+  };
+  // The paper's scenes: 3, 3 and 4 movable bodies; 3 and 4 alone are less than a factor 2 apart.
+  EXPECT_TRUE(scaling_of({"paper_a", "paper_b", "paper_c"}, "/").empty());
+  EXPECT_TRUE(scaling_of({"paper_a", "paper_c"}, "/").empty());
+  EXPECT_TRUE(scaling_of({"clutter-10"}, "/clutter/").empty());
+  // clutter-N: N cubes, a tenth of them fixed; in the order of their movable bodies.
+  const std::vector<ScalingScene> family = scaling_of({"clutter-20", "clutter-10"}, "/clutter/");
+  ASSERT_EQ(family.size(), 2U);
+  EXPECT_EQ(family[0].scene, "clutter-10");
+  EXPECT_EQ(family[0].movable_bodies, 9);
+  EXPECT_EQ(family[1].scene, "clutter-20");
+  EXPECT_EQ(family[1].movable_bodies, 18);
+}
+
 // --- The whole folder ------------------------------------------------------------------------
 
 // Also the sample that the ctest bench.ompl_benchmark_statistics feeds to OMPL's script.
@@ -610,6 +634,7 @@ TEST(ReportSample, WritesTheWholeFolder) {
         "animation_paper_b_kpiece.svg"})
     EXPECT_TRUE(fs::exists(fs::path(dir) / name)) << name;
   EXPECT_FALSE(fs::exists(fs::path(dir) / "animation_paper_a_est.svg"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "figure_scaling.svg"));  // both have 3 movable bodies
   const std::string md = read((fs::path(dir) / "summary.md").string());
   EXPECT_NE(md.find("none for EST on paper_a: no successful run"), std::string::npos);
   EXPECT_NE(md.find("`animation_paper_a_kpiece.svg`: KPIECE on paper_a, run 0"), std::string::npos);

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "physplan/bench/runner.hpp"
+#include "test_support.hpp"
 
 namespace physplan::bench {
 namespace {
@@ -221,6 +222,38 @@ TEST(Runner, ARunsRecordIsTheSameWhateverRanBeforeIt) {
   // With estimates measured anew (as another process would): the same record.
   const PreparedScene anew{scene.scene, shared_estimates(c, scene.scene)};
   EXPECT_EQ(without_timing(run_one(c, anew, job).record), alone);
+}
+
+TEST(Runner, AFamilyOfScenesGetsTheScalingTableAndFigure) {
+  // Two clutter scenes (9 and 18 movable bodies), one run each with a short limit: summary.md
+  // has the scaling table and figure_scaling.svg a median per scene; one scene has neither.
+  Config family = small_config("family", 1);
+  family.scenes = {resolve_scene("clutter-10"), resolve_scene("clutter-20")};
+  family.time_limit = 2.0;
+  std::ostringstream quiet;
+  ASSERT_EQ(run_benchmark(family, false, quiet), 2);
+  const fs::path dir(family.out_dir);
+  const std::string md = testing::text_of(dir / "summary.md");
+  EXPECT_TRUE(testing::contains(md, "## Scaling with the number of movable bodies"));
+  EXPECT_TRUE(testing::contains(md, "| KPIECE  |                9 | clutter-10 |"));
+  EXPECT_TRUE(testing::contains(md, "| KPIECE  |               18 | clutter-20 |"));
+  EXPECT_TRUE(testing::contains(md, "- KPIECE: the median time went from "));
+  const std::string svg = testing::text_of(dir / "figure_scaling.svg");
+  int medians = 0;
+  for (std::size_t at = svg.find("class=\"median\""); at != std::string::npos;
+       at = svg.find("class=\"median\"", at + 1))
+    ++medians;
+  EXPECT_EQ(medians, 2);
+  EXPECT_TRUE(testing::contains(svg, "class=\"band\""));
+  EXPECT_TRUE(testing::contains(testing::text_of(dir / "index.html"), "figure_scaling.svg"));
+
+  Config one = small_config("family_of_one", 1);
+  one.scenes = {resolve_scene("clutter-10")};
+  one.time_limit = 2.0;
+  ASSERT_EQ(run_benchmark(one, false, quiet), 1);
+  EXPECT_FALSE(fs::exists(fs::path(one.out_dir) / "figure_scaling.svg"));
+  EXPECT_FALSE(
+      testing::contains(testing::text_of(fs::path(one.out_dir) / "summary.md"), "## Scaling"));
 }
 
 }  // namespace

@@ -186,6 +186,9 @@ const std::vector<FigureInfo>& figure_infos() {
       {"action", "Mean action over successful runs, 95 % CIs: the paper's Fig. 6."},
       {"power", "Mean power over successful runs, 95 % CIs: the paper's Fig. 7."},
       {"smoothness", "Mean smoothness over successful runs, 95 % CIs: the paper's Fig. 8."},
+      {"scaling",
+       "Median time over all runs against the number of movable bodies, log-log, 95 % bands "
+       "(only for scenes that differ in it: scaling.hpp)."},
   };
   return kFigures;
 }

@@ -10,6 +10,7 @@
 #include "physplan/bench/format.hpp"
 #include "physplan/bench/palette.hpp"
 #include "physplan/bench/pictures.hpp"
+#include "physplan/bench/scaling.hpp"
 #include "physplan/bench/tables.hpp"
 #include "physplan/svg.hpp"
 
@@ -170,6 +171,10 @@ std::string page_html(const Config& config, const BenchmarkSummary& s,
                          out_dir);
   out += "<section id=\"overall\">\n<h2>Overall (every scene's runs pooled)</h2>\n";
   out += tables(s, records, kOverall, length_unit, false) + "</section>\n";
+  const std::vector<ScalingScene> scaling = scaling_scenes(s, scenes);
+  if (!scaling.empty())
+    out += "<section id=\"scaling\">\n<h2>Scaling with the number of movable bodies</h2>\n" +
+           html(scaling_table(s, scaling)) + "</section>\n";
   return out + "</body>\n</html>\n";
 }
 

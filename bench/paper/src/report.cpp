@@ -17,6 +17,7 @@
 #include "physplan/bench/palette.hpp"
 #include "physplan/bench/pictures.hpp"
 #include "physplan/bench/runs_csv.hpp"
+#include "physplan/bench/scaling.hpp"
 #include "physplan/bench/scene_info.hpp"
 #include "physplan/bench/summary_markdown.hpp"
 
@@ -96,6 +97,8 @@ std::string describe_file(const std::string& path) {
     return "every run's planning time per scene and planner: boxes over the runs, log axis";
   if (name == "figure_success_over_time.svg")
     return "the share of runs solved by time t, per scene and overall";
+  if (name == "figure_scaling.svg")
+    return "median time against the number of movable bodies, per planner, log-log, 95 % bands";
   if (name == "figure_time.svg")
     return "mean planning time per scene and overall, log axis, 95 % CIs (paper's Fig. 4)";
   if (starts("figure_"))
@@ -169,6 +172,9 @@ void write_report(const Config& config, const std::vector<RunRecord>& records,
       options.animations ? write_animations(summary, records, scenes, dir, failed)
                          : std::vector<std::string>{"not requested"};
   attempt([&] { write_figures(summary, records, dir, length_unit); });
+  const std::vector<ScalingScene> scaling = scaling_scenes(summary, scenes);
+  if (!scaling.empty())
+    attempt([&] { scaling_figure(path("figure_scaling.svg"), summary, scaling); });
   for (const std::string& scene : summary.scenes)
     attempt(
         [&] { write_ompl_log(config, scene, records, path(file_part(scene) + ".log"), options); });

@@ -9,6 +9,7 @@
 
 #include "physplan/bench/format.hpp"
 #include "physplan/bench/palette.hpp"
+#include "physplan/bench/scaling.hpp"
 #include "physplan/bench/tables.hpp"
 
 namespace physplan::bench {
@@ -98,6 +99,16 @@ std::string summary_markdown(const Config& config, const BenchmarkSummary& s,
   };
   for (const std::string& scene : s.scenes) section(scene, scene, true);
   section(kOverall, "Overall (every scene's runs pooled; pairwise tests are per scene)", false);
+  const std::vector<ScalingScene> scaling = scaling_scenes(s, scenes);
+  if (!scaling.empty()) {
+    out +=
+        "\n## Scaling with the number of movable bodies\n\nThe scenes differ in N, their number "
+        "of movable bodies (free and constrained; the robot not counted). Per planner and N: "
+        "success, and the median time over all runs (a failure counted at the limit); "
+        "figure_scaling.svg plots the medians against N, log-log, with their 95 % bands.\n\n" +
+        markdown(scaling_table(s, scaling)) + "\n";
+    for (const std::string& line : scaling_lines(s, scaling)) out += "- " + line + "\n";
+  }
   out += "\n## Animations\n\n";
   for (const std::string& line : animation_lines) out += "- " + line + "\n";
   if (animation_lines.empty()) out += "None written.\n";

@@ -9,6 +9,8 @@
 //   figure_success_over_time.svg per scene and overall, the share of runs solved by time t,
 //                                one step line per planner; log time axis up to the limit
 //   figure_{success,action,power,smoothness}.svg  the paper's Figs. 5-8: bars with 95 % CIs
+//   figure_scaling.svg           median time against the number of movable bodies: written by
+//                                the report with scaling.hpp, only for scenes that differ in it
 #pragma once
 
 #include <string>
