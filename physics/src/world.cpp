@@ -317,6 +317,10 @@ void World::look_at(int slot) {
   } while (member >= 0 && member != slot);
 }
 
+int World::slot_of(int who) const {
+  return who == kRobotId ? 0 : slot_of_scene_body_[static_cast<std::size_t>(who)];
+}
+
 int World::group_of(int slot) {
   while (parent_[static_cast<std::size_t>(slot)] != slot) {  // path halving
     int& parent = parent_[static_cast<std::size_t>(slot)];
@@ -358,7 +362,9 @@ void World::find_contacts(std::span<const int> queried) {
     for (int slot : touching_)
       if (looking_[static_cast<std::size_t>(slot)] == 0) look_at(slot);
   } while (looked_at_.size() > asked);
-  // Step 4: in slot order, the floor contacts, and which slots are still.
+  // Step 4: in slot order, the floor contacts, and which slots are still: slow, upright, on
+  // the floor, and not pressed into a wall or another body (see world.hpp).
+  const std::size_t pair_contacts = contacts_.size();
   for (int slot : looked_at_) {
     const auto s = static_cast<std::size_t>(slot);
     const std::size_t first_floor = contacts_.size();
@@ -368,6 +374,16 @@ void World::find_contacts(std::span<const int> queried) {
                     ? 1
                     : 0;
     parent_[s] = slot;
+  }
+  const WorldSpec& w = scene_.world;
+  const double pressing = w.contact_erp > 0.0 ? kRestLinearSpeed * w.ode_step / w.contact_erp
+                                              : HUGE_VAL;  // without ERP no contact pushes out
+  for (std::size_t k = 0; k < pair_contacts; ++k) {
+    const Contact& c = contacts_[k];
+    if (!(c.depth <= pressing)) {
+      still_[static_cast<std::size_t>(slot_of(c.a))] = 0;
+      if (c.b >= 0 && slot_of(c.b) >= 0) still_[static_cast<std::size_t>(slot_of(c.b))] = 0;
+    }
   }
   // Step 5: the groups (union-find over the touching pairs, all of them between slots looked
   // at), and whether each is still throughout.
@@ -417,8 +433,8 @@ void World::find_contacts(std::span<const int> queried) {
   // Step 7: a resting body's contacts do not act (it sits the step out): not listed.
   if (any_rest) {
     auto rests = [&](int who) {
-      if (who == kRobotId || who == kFloorId) return false;  // the robot never rests
-      const int slot = slot_of_scene_body_[static_cast<std::size_t>(who)];
+      if (who == kFloorId) return false;
+      const int slot = slot_of(who);
       return slot >= 0 && resting_[static_cast<std::size_t>(slot)] != 0;
     };
     std::erase_if(contacts_, [&](const Contact& c) { return rests(c.a) || rests(c.b); });

@@ -25,6 +25,14 @@ namespace {
 
 const std::string kScenes = PHYSPLAN_SCENES_DIR;
 
+// paper_c with every body simulated at every step: asleep, cube1 would rest where it leans (its
+// contact with prism2 is 1.6e-8 deep, far from pressing: world.hpp) and never be pushed out.
+pp::Scene paper_c_awake() {
+  pp::Scene scene = pp::load_scene(kScenes + "/paper_c.yaml");
+  scene.world.sleep_resting_bodies = false;
+  return scene;
+}
+
 // The propagation RRT was running when ODE aborted, in hex floats (bit for bit): the robot, then
 // goal_cube, cube1, cube2, cube3 (13 numbers each, see world.hpp). cube1 leans on prism2.
 using BodyState = std::array<Real, pp::kBodyStateSize>;
@@ -62,7 +70,7 @@ bool all_finite(const std::vector<Real>& x) {
 }  // namespace
 
 TEST(DegenerateStep, ExactTouchWithoutANormalIsRefusedNotGivenToOde) {
-  pp::World world(pp::load_scene(kScenes + "/paper_c.yaml"));
+  pp::World world(paper_c_awake());
   world.write_state(kLeaningCube);
   ASSERT_FALSE(world.degenerate());
   int step = 0;
@@ -89,7 +97,7 @@ TEST(DegenerateStep, ExactTouchWithoutANormalIsRefusedNotGivenToOde) {
 }
 
 TEST(DegenerateStep, PropagationStopsBeforeTheDegenerateStep) {
-  pp::PushSystem system(pp::load_scene(kScenes + "/paper_c.yaml"));
+  pp::PushSystem system(paper_c_awake());
   pp::PushPropagator& prop = system.propagator();
   std::vector<Real> to(kLeaningCube.size());
   EXPECT_EQ(prop.propagate_while_valid(kLeaningCube, kControl, kSteps, to), kDegenerateAt - 1);

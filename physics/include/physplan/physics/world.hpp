@@ -109,22 +109,24 @@ class World {
   //
   // Resting bodies sleep (when scene.world.sleep_resting_bodies), in groups. At a
   // configuration, a movable body (not the robot) is *still* when it is slower than 1e-3
-  // units/s and 1e-3 rad/s, upright, and stands on the floor. Two slots (the robot or movable
-  // bodies) *touch* when FCL finds a contact between them, sound or not; a *group* is a set of
-  // slots connected by touching (fixed bodies and the floor join nothing: a body may lean on a
-  // wall). A body *rests* when every member of its group is still: so a group with the robot in
-  // it never rests, and neither does one with a body in motion. A resting body sits the next
-  // step out: its velocities are set to exactly zero, ODE does not integrate it (disabled), and
-  // none of its contacts act (not listed). It stays frozen, step after step, while its group
-  // stays as it is. When, at the configuration a step or a state write ends in, a member of a
-  // resting group is written or a contact appears between a member and a slot outside the group,
-  // the whole group is looked at again at that configuration, with whatever touches it: the
-  // members all wake together (something in their new group moves) or all rest on (joined by
-  // the bodies that came to rest against them). Left to ODE, still bodies would creep by less
-  // than a micro-unit a step (contacts are springs); frozen, they cost nothing. The rule reads
-  // only the state and the contacts at it, so propagation stays deterministic and "write the
-  // state, step" a function of the state. What a sleeping body costs a step: nothing of FCL
-  // (resting groups never touch each other, and none of their members moved), nothing of ODE
+  // units/s and 1e-3 rad/s, upright, stands on the floor, and none of its contacts with a fixed
+  // or movable body is *pressing*: deeper than 1e-3 units/s x ode_step / contact ERP, the depth
+  // that the contact's ERP would push out faster than that speed (the floor's contacts are held
+  // by gravity: they do not count). Two slots (the robot or movable bodies) *touch* when FCL finds
+  // a contact between them, sound or not; a *group* is a set of slots connected by touching (fixed
+  // bodies and the floor join nothing: a body may lean on a wall). A body *rests* when every member
+  // of its group is still: so a group with the robot in it never rests, and neither does one with a
+  // body in motion. A resting body sits the next step out: its velocities are set to exactly zero,
+  // ODE does not integrate it (disabled), and none of its contacts act (not listed). It stays
+  // frozen, step after step, while its group stays as it is. When, at the configuration a step or a
+  // state write ends in, a member of a resting group is written or a contact appears between a
+  // member and a slot outside the group, the whole group is looked at again at that configuration,
+  // with whatever touches it: the members all wake together (something in their new group moves) or
+  // all rest on (joined by the bodies that came to rest against them). Left to ODE, still bodies
+  // would creep by less than a micro-unit a step (contacts are springs); frozen, they cost nothing.
+  // The rule reads only the state and the contacts at it, so propagation stays deterministic and
+  // "write the state, step" a function of the state. What a sleeping body costs a step: nothing of
+  // FCL (resting groups never touch each other, and none of their members moved), nothing of ODE
   // but a skipped list entry, no state write.
   // Groups, not single bodies: a body pushed against another one or a wall comes to rest there,
   // and one rule for lone bodies only would keep it awake, at full cost, for the rest of a run.
@@ -164,6 +166,7 @@ class World {
   void find_contacts(std::span<const int> queried);
   void look_at(int slot);         // the slot, and the members of the resting group it was in
   int group_of(int slot);         // the union-find root of the slot's group, during find_contacts()
+  int slot_of(int who) const;     // of a contact's participant (not the floor); -1 for a fixed body
   bool is_still(int slot) const;  // slow and upright (the rest of the rule is contacts)
   bool holds(int slot, const Real* s) const;  // the slot's 13 numbers are s's, bit for bit
   Real friction(int a, int b) const;
