@@ -11,6 +11,8 @@
 //   figure_cost_over_time.svg    per scene, the median best cost (the --objective) over the runs
 //                                against time with its 95 % CI as a band; log time axis
 //   figure_{success,action,power,smoothness}.svg  the paper's Figs. 5-8: bars with 95 % CIs
+//   figure_scaling.svg           median time against the number of movable bodies: written by
+//                                the report with scaling.hpp, only for scenes that differ in it
 #pragma once
 
 #include <string>
