@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A control path: the solution a kinodynamic planner returns. Segment i applies controls[i] for
-// steps[i] propagation steps, taking the system from states[i] to states[i + 1].
+/// @file
+/// A control path: the solution a kinodynamic planner returns. Segment i applies controls[i] for
+/// steps[i] propagation steps, taking the system from states[i] to states[i + 1].
 #pragma once
 
 #include <vector>
@@ -13,9 +14,9 @@ struct ControlPath {
   int state_dimension = 0;
   int control_dimension = 0;
   Real step_size = 0.0;
-  std::vector<Real> states;    // (segments + 1) * state_dimension; states[0..dim) is the start
-  std::vector<Real> controls;  // segments * control_dimension
-  std::vector<int> steps;      // segments
+  std::vector<Real> states;    ///< (segments + 1) * state_dimension; states[0..dim) is the start
+  std::vector<Real> controls;  ///< segments * control_dimension
+  std::vector<int> steps;      ///< segments
 
   int segment_count() const { return static_cast<int>(steps.size()); }
   bool empty() const { return steps.empty(); }
@@ -28,7 +29,7 @@ struct ControlPath {
             static_cast<std::size_t>(control_dimension)};
   }
   StateView final_state() const { return state(segment_count()); }
-  // Total duration in seconds.
+  /// Total duration in seconds.
   Real duration() const;
   int total_steps() const;
 };

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The control space: a box of per-axis bounds, e.g. a planar force (fx, fy) in [-10, 10] N.
+/// @file
+/// The control space: a box of per-axis bounds, e.g. a planar force (fx, fy) in [-10, 10] N.
 #pragma once
 
 #include <vector>
@@ -17,7 +18,7 @@ class ControlSpace {
   Real low(int i) const { return low_[i]; }
   Real high(int i) const { return high_[i]; }
   bool within_bounds(ControlView u) const;
-  // Uniform sample in the box: this is the random control u of every kinodynamic planner.
+  /// Uniform sample in the box: this is the random control u of every kinodynamic planner.
   void sample_uniform(Rng& rng, MutableControlView u) const {
     for (std::size_t i = 0; i < low_.size(); ++i) u[i] = rng.uniform(low_[i], high_[i]);
   }

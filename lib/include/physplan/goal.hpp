@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The goal: how far a state is from it, whether a state satisfies it, and (optionally) a sample
-// of it in the metric embedding, which is what the goal bias of RRT-like planners draws.
+/// @file
+/// The goal: how far a state is from it, whether a state satisfies it, and (optionally) a sample
+/// of it in the metric embedding, which is what the goal bias of RRT-like planners draws.
 #pragma once
 
 #include <vector>
@@ -13,22 +14,22 @@ namespace physplan {
 class Goal {
  public:
   virtual ~Goal() = default;
-  // Distance from x to the goal region: 0 inside it.
+  /// Distance from x to the goal region: 0 inside it.
   virtual Real distance(StateView x) const = 0;
   virtual bool is_satisfied(StateView x) const { return distance(x) <= 0.0; }
-  // Whether sample_metric() is available.
+  /// Whether sample_metric() is available.
   virtual bool can_sample() const { return false; }
-  // A point of the goal region in the state space's metric embedding.
+  /// A point of the goal region in the state space's metric embedding.
   virtual void sample_metric(Rng& rng, MutableStateView key) const;
 };
 
-// A ball around a point of a few state coordinates: "the robot's (x, y) within `radius` of
-// (gx, gy)". The metric embedding must contain those coordinates with weight 1 at the same axes;
-// other axes of a sampled key are set to `other_axes` (e.g. zero velocity).
+/// A ball around a point of a few state coordinates: "the robot's (x, y) within `radius` of
+/// (gx, gy)". The metric embedding must contain those coordinates with weight 1 at the same axes;
+/// other axes of a sampled key are set to `other_axes` (e.g. zero velocity).
 class BallGoal final : public Goal {
  public:
-  // coords: which state coordinates; center: the goal point in those coordinates; radius > 0.
-  // metric_axes: where those coordinates sit in the metric key; metric_dimension: key length.
+  /// coords: which state coordinates; center: the goal point in those coordinates; radius > 0.
+  /// metric_axes: where those coordinates sit in the metric key; metric_dimension: key length.
   BallGoal(std::vector<int> coords, std::vector<Real> center, Real radius,
            std::vector<int> metric_axes, int metric_dimension);
 

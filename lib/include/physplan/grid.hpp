@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A grid over a projection: the cells of EST's density estimate, KPIECE's coverage and SyCLoP's
-// decomposition. The grid only names cells (a dense Index per occupied cell) and knows their
-// neighbours; a planner keeps whatever it tracks per cell in its own flat arrays, indexed by the
-// cell's Index. Only occupied cells exist.
-//
-// A cell is *interior* when all 2k axis-neighbours (k = dimension) are occupied, *exterior*
-// otherwise (Sucan & Kavraki's KPIECE uses the exterior cells to push the frontier).
+/// @file
+/// A grid over a projection: the cells of EST's density estimate, KPIECE's coverage and SyCLoP's
+/// decomposition. The grid only names cells (a dense Index per occupied cell) and knows their
+/// neighbours; a planner keeps whatever it tracks per cell in its own flat arrays, indexed by the
+/// cell's Index. Only occupied cells exist.
+///
+/// A cell is *interior* when all 2k axis-neighbours (k = dimension) are occupied, *exterior*
+/// otherwise (Sucan & Kavraki's KPIECE uses the exterior cells to push the frontier).
 #pragma once
 
 #include <array>
@@ -20,29 +21,29 @@
 namespace physplan {
 
 inline constexpr int kMaxGridDimension = 4;
-using CellCoord = std::array<std::int32_t, kMaxGridDimension>;  // unused axes are 0
+using CellCoord = std::array<std::int32_t, kMaxGridDimension>;  ///< unused axes are 0
 
 class Grid {
  public:
-  // One cell size per projected axis (1 to kMaxGridDimension axes, each > 0).
+  /// One cell size per projected axis (1 to kMaxGridDimension axes, each > 0).
   explicit Grid(std::vector<Real> cell_sizes);
 
   int dimension() const { return static_cast<int>(cell_sizes_.size()); }
   Real cell_size(int axis) const { return cell_sizes_[axis]; }
-  // The cell a projected point falls in.
+  /// The cell a projected point falls in.
   CellCoord locate(StateView projected) const;
-  // The index of an occupied cell, or kNoIndex.
+  /// The index of an occupied cell, or kNoIndex.
   Index find(const CellCoord& coord) const;
-  // The index of the cell, creating it (and updating its neighbours' counts) if needed.
+  /// The index of the cell, creating it (and updating its neighbours' counts) if needed.
   Index add(const CellCoord& coord);
   void clear();
 
   Index size() const { return static_cast<Index>(coords_.size()); }
   const CellCoord& coord(Index cell) const { return coords_[cell]; }
-  // How many of the 2k axis-neighbours are occupied.
+  /// How many of the 2k axis-neighbours are occupied.
   int neighbour_count(Index cell) const { return neighbours_[cell]; }
   bool is_interior(Index cell) const { return neighbours_[cell] == 2 * dimension(); }
-  // The occupied axis-neighbours of a cell (at most 2k), appended to `out`.
+  /// The occupied axis-neighbours of a cell (at most 2k), appended to `out`.
   void neighbours(Index cell, std::vector<Index>& out) const;
 
  private:
@@ -59,8 +60,8 @@ class Grid {
   std::unordered_map<CellCoord, Index, CoordHash> index_;
 };
 
-// Cells of 1/cells_per_axis of the projection's extent on every axis: the grid EST and KPIECE
-// lay over problem.coverage_projection(). Throws, naming `planner`, if an axis has no extent.
+/// Cells of 1/cells_per_axis of the projection's extent on every axis: the grid EST and KPIECE
+/// lay over problem.coverage_projection(). Throws, naming `planner`, if an axis has no extent.
 std::vector<Real> grid_cell_sizes(const Projection& projection, int cells_per_axis,
                                   std::string_view planner);
 

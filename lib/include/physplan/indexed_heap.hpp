@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// An indexed binary heap of items 0, 1, 2, ... (cells, regions), ordered by keys the owner keeps
-// in a vector of its own (KPIECE's cell importance, Dijkstra's distances): the top is the item
-// with the smallest (or largest) key. Because it knows where each item sits, an item whose key
-// changed is re-ranked in place (update()) and any item can be removed: O(log n) each, top O(1).
-// The heap reads the owner's vector, so it cannot be copied (a copy would read the original's).
+/// @file
+/// An indexed binary heap of items 0, 1, 2, ... (cells, regions), ordered by keys the owner keeps
+/// in a vector of its own (KPIECE's cell importance, Dijkstra's distances): the top is the item
+/// with the smallest (or largest) key. Because it knows where each item sits, an item whose key
+/// changed is re-ranked in place (update()) and any item can be removed: O(log n) each, top O(1).
+/// The heap reads the owner's vector, so it cannot be copied (a copy would read the original's).
 #pragma once
 
 #include <cstddef>
@@ -16,7 +17,7 @@ namespace physplan {
 class IndexedHeap {
  public:
   enum class Order { kSmallestFirst, kLargestFirst };
-  // `keys[item]` is item's key; the vector must outlive the heap (it may grow).
+  /// `keys[item]` is item's key; the vector must outlive the heap (it may grow).
   IndexedHeap(const std::vector<Real>& keys, Order order) : keys_(keys), order_(order) {}
   IndexedHeap(const IndexedHeap&) = delete;
   IndexedHeap& operator=(const IndexedHeap&) = delete;
@@ -48,7 +49,7 @@ class IndexedHeap {
     place(at, last);
     update(last);
   }
-  // Empties the heap, keeping its memory (no allocation when it fills up again).
+  /// Empties the heap, keeping its memory (no allocation when it fills up again).
   void clear() {
     for (const Index item : heap_) position_[item] = kNoIndex;
     heap_.clear();
@@ -92,7 +93,7 @@ class IndexedHeap {
   const std::vector<Real>& keys_;
   Order order_;
   std::vector<Index> heap_;
-  std::vector<Index> position_;  // per item: its place in heap_, or kNoIndex outside it
+  std::vector<Index> position_;  ///< per item: its place in heap_, or kNoIndex outside it
 };
 
 }  // namespace physplan

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A planning problem: start, goal, spaces, propagator, and the duration limits of a control.
-//
-// A Problem refers to its parts; it does not own them. A *system* (point_mass::PointMassSystem,
-// physics::PushSystem) owns them and hands out problems, and must outlive every planner using
-// them. The propagator is not thread-safe: give each planner (each thread) its own system.
+/// @file
+/// A planning problem: start, goal, spaces, propagator, and the duration limits of a control.
+///
+/// A Problem refers to its parts; it does not own them. A *system* (point_mass::PointMassSystem,
+/// physics::PushSystem) owns them and hands out problems, and must outlive every planner using
+/// them. The propagator is not thread-safe: give each planner (each thread) its own system.
 #pragma once
 
 #include <vector>
@@ -21,18 +22,18 @@ struct Problem {
   const ControlSpace* control_space = nullptr;
   Propagator* propagator = nullptr;
   const Goal* goal = nullptr;
-  // The projection used by coverage-based planners (EST, KPIECE) and, over its first two axes,
-  // SyCLoP's workspace decomposition (the robot's x, y). Null: the state space's metric.
+  /// The projection used by coverage-based planners (EST, KPIECE) and, over its first two axes,
+  /// SyCLoP's workspace decomposition (the robot's x, y). Null: the state space's metric.
   const Projection* projection = nullptr;
   std::vector<Real> start;
-  int min_control_steps = 1;  // a control lasts min..max propagation steps
+  int min_control_steps = 1;  ///< a control lasts min..max propagation steps
   int max_control_steps = 10;
 
   Real step_size() const { return propagator->step_size(); }
   const Projection& coverage_projection() const {
     return projection != nullptr ? *projection : state_space->metric();
   }
-  // Throws std::invalid_argument naming the first missing or inconsistent part.
+  /// Throws std::invalid_argument naming the first missing or inconsistent part.
   void validate() const;
 };
 

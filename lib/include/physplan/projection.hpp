@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A projection maps a state to a point of R^k (k small: 1 to 4). Planners use projections for
-// three things: the distance between states (a metric embedding, so that a k-d tree can index it),
-// the coverage grids of EST and KPIECE, and SyCLoP's workspace decomposition.
+/// @file
+/// A projection maps a state to a point of R^k (k small: 1 to 4). Planners use projections for
+/// three things: the distance between states (a metric embedding, so that a k-d tree can index it),
+/// the coverage grids of EST and KPIECE, and SyCLoP's workspace decomposition.
 #pragma once
 
 #include <vector>
@@ -14,20 +15,20 @@ class Projection {
  public:
   virtual ~Projection() = default;
   virtual int dimension() const = 0;
-  // Writes the projection of `x` into `out` (out.size() == dimension()).
+  /// Writes the projection of `x` into `out` (out.size() == dimension()).
   virtual void project(StateView x, MutableStateView out) const = 0;
-  // The box the projection of any in-bounds state lies in (for grids and sampling).
+  /// The box the projection of any in-bounds state lies in (for grids and sampling).
   virtual Real low(int axis) const = 0;
   virtual Real high(int axis) const = 0;
 };
 
-// The most common projection: a few coordinates of the state, each times a weight.
-// Example: the robot's (x, y) in a push world is CoordinateProjection({0, 1}, {1, 1}, ...).
+/// The most common projection: a few coordinates of the state, each times a weight.
+/// Example: the robot's (x, y) in a push world is CoordinateProjection({0, 1}, {1, 1}, ...).
 class CoordinateProjection final : public Projection {
  public:
   CoordinateProjection() = default;
-  // coords[i] is the state coordinate of axis i, weights[i] its scale, [low[i], high[i]] the
-  // coordinate's bounds before scaling.
+  /// coords[i] is the state coordinate of axis i, weights[i] its scale, [low[i], high[i]] the
+  /// coordinate's bounds before scaling.
   CoordinateProjection(std::vector<int> coords, std::vector<Real> weights, std::vector<Real> low,
                        std::vector<Real> high);
 
@@ -44,7 +45,7 @@ class CoordinateProjection final : public Projection {
  private:
   std::vector<int> coords_;
   std::vector<Real> weights_;
-  std::vector<Real> low_, high_;  // after scaling
+  std::vector<Real> low_, high_;  ///< after scaling
 };
 
 }  // namespace physplan

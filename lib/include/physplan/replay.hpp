@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Replay: re-propagate a control path and compare with the states it claims. Every solution a
-// planner returns is checked this way (tests, the demo, the benchmark).
+/// @file
+/// Replay: re-propagate a control path and compare with the states it claims. Every solution a
+/// planner returns is checked this way (tests, the demo, the benchmark).
 #pragma once
 
 #include "physplan/control_path.hpp"
@@ -9,22 +10,22 @@
 namespace physplan {
 
 enum class ReplayMode {
-  kChained,     // each segment starts from the end of the replayed previous one (execution)
-  kFromStored,  // each segment starts from its stored state (as it did in the planner's tree)
+  kChained,     ///< each segment starts from the end of the replayed previous one (execution)
+  kFromStored,  ///< each segment starts from its stored state (as it did in the planner's tree)
 };
 
 struct ReplayReport {
-  bool all_steps_valid = true;  // the propagator accepted every step of every segment
+  bool all_steps_valid = true;  ///< the propagator accepted every step of every segment
   bool controls_in_bounds = true;
-  bool durations_in_limits = true;  // min..max control steps of the problem
-  bool reaches_goal = false;        // the replayed final state satisfies the goal
-  bool starts_at_start = true;      // states[0] is the problem's start
+  bool durations_in_limits = true;  ///< min..max control steps of the problem
+  bool reaches_goal = false;        ///< the replayed final state satisfies the goal
+  bool starts_at_start = true;      ///< states[0] is the problem's start
   int first_invalid_segment = -1;
-  Real max_state_error = 0.0;  // max |replayed - stored| over all coordinates and segments
+  Real max_state_error = 0.0;  ///< max |replayed - stored| over all coordinates and segments
   Real final_goal_distance = 0.0;
 
-  // Everything a claimed exact solution must satisfy, with `tolerance` on the state error
-  // (0 asks for bit-identical states).
+  /// Everything a claimed exact solution must satisfy, with `tolerance` on the state error
+  /// (0 asks for bit-identical states).
   bool ok(Real tolerance = 0.0) const {
     return all_steps_valid && controls_in_bounds && durations_in_limits && reaches_goal &&
            starts_at_start && max_state_error <= tolerance;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A seeded random generator. Every planner owns one; physplan has no global random state, so the
-// same seed gives the same result, bit for bit, on one machine.
+/// @file
+/// A seeded random generator. Every planner owns one; physplan has no global random state, so the
+/// same seed gives the same result, bit for bit, on one machine.
 #pragma once
 
 #include <cmath>
@@ -17,15 +18,15 @@ class Rng {
 
   void reseed(std::uint64_t seed) { engine_.seed(seed); }
 
-  // Uniform in [0, 1), from the top 53 bits of one 64-bit draw (the same on every compiler,
-  // unlike std::uniform_real_distribution).
+  /// Uniform in [0, 1), from the top 53 bits of one 64-bit draw (the same on every compiler,
+  /// unlike std::uniform_real_distribution).
   Real uniform01() { return static_cast<Real>(engine_() >> 11) * 0x1.0p-53; }
 
-  // Uniform in [low, high).
+  /// Uniform in [low, high).
   Real uniform(Real low, Real high) { return low + (high - low) * uniform01(); }
 
-  // Uniform integer in [low, high], both included. Draws above the largest multiple of the range
-  // are rejected, so that every value is exactly equally likely.
+  /// Uniform integer in [low, high], both included. Draws above the largest multiple of the range
+  /// are rejected, so that every value is exactly equally likely.
   std::int64_t uniform_int(std::int64_t low, std::int64_t high) {
     const std::uint64_t range = static_cast<std::uint64_t>(high - low) + 1;
     if (range == 0) return static_cast<std::int64_t>(engine_());  // the full 64-bit range
@@ -35,7 +36,7 @@ class Rng {
     return low + static_cast<std::int64_t>(draw % range);
   }
 
-  // Standard normal by the Box-Muller transform (one of the pair is kept for the next call).
+  /// Standard normal by the Box-Muller transform (one of the pair is kept for the next call).
   Real normal(Real mean = 0.0, Real stddev = 1.0) {
     if (has_spare_) {
       has_spare_ = false;
@@ -51,10 +52,10 @@ class Rng {
     return mean + stddev * radius * std::cos(kTwoPi * v);
   }
 
-  // |N(0, 1)| scaled so that most draws fall in [0, high]: used to prefer small indices.
+  /// |N(0, 1)| scaled so that most draws fall in [0, high]: used to prefer small indices.
   Real half_normal(Real high) { return std::fabs(normal(0.0, high / 3.0)); }
 
-  // The raw 64-bit draw, e.g. to seed a child generator.
+  /// The raw 64-bit draw, e.g. to seed a child generator.
   std::uint64_t next_u64() { return engine_(); }
 
  private:

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What every settings struct's validate() checks, in one wording: the field, its value and the
-// range expected, e.g. "EstSettings.cells_per_axis = 0: expected a value in [1, 100000]".
-//
-//   void EstSettings::validate() const {
-//     check_range("EstSettings.goal_bias", goal_bias, 0.0, 1.0);
-//     check_at_least("EstSettings.goal_control_samples", goal_control_samples, 1);
-//   }
-//   Est::Est(const Problem& problem, const EstSettings& settings)
-//       : Planner(problem, validated(settings).seed), ...   // checked before anything is built
+/// @file
+/// What every settings struct's validate() checks, in one wording: the field, its value and the
+/// range expected, e.g. "EstSettings.cells_per_axis = 0: expected a value in [1, 100000]".
+///
+///   void EstSettings::validate() const {
+///     check_range("EstSettings.goal_bias", goal_bias, 0.0, 1.0);
+///     check_at_least("EstSettings.goal_control_samples", goal_control_samples, 1);
+///   }
+///   Est::Est(const Problem& problem, const EstSettings& settings)
+///       : Planner(problem, validated(settings).seed), ...   // checked before anything is built
 #pragma once
 
 #include <cstdio>
@@ -20,7 +21,7 @@
 namespace physplan {
 
 namespace settings_detail {
-// A bound as written in a range: "1", "0.5", "100000".
+/// A bound as written in a range: "1", "0.5", "100000".
 template <class T>
 std::string bound(T v) {
   if constexpr (std::is_integral_v<T>) {
@@ -33,7 +34,7 @@ std::string bound(T v) {
 }
 }  // namespace settings_detail
 
-// [low, high], or (low, high] when `open_below`. `note` follows the range, e.g. " (0: never)".
+/// [low, high], or (low, high] when `open_below`. `note` follows the range, e.g. " (0: never)".
 template <class T>
 void check_range(std::string_view field, T value, T low, T high, bool open_below = false,
                  std::string_view note = {}) {
@@ -51,7 +52,7 @@ void check_at_least(std::string_view field, T value, T low) {
                               ": expected >= " + settings_detail::bound(low));
 }
 
-// The settings, once their validate() has passed: for constructors' initialiser lists.
+/// The settings, once their validate() has passed: for constructors' initialiser lists.
 template <class Settings>
 const Settings& validated(const Settings& settings) {
   settings.validate();

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The state space: its dimension, its bounds, and its distance.
-//
-// physplan's distance is Euclidean in a *metric embedding* of the state: a CoordinateProjection
-// that picks and weights a few coordinates (the point mass uses x, y and scaled velocities; a push
-// world uses only the robot's x, y, as in the paper's setup). That one choice lets every planner
-// index its tree with a k-d tree, and lets planners sample x_rand directly in the embedding.
+/// @file
+/// The state space: its dimension, its bounds, and its distance.
+///
+/// physplan's distance is Euclidean in a *metric embedding* of the state: a CoordinateProjection
+/// that picks and weights a few coordinates (the point mass uses x, y and scaled velocities; a push
+/// world uses only the robot's x, y, as in the paper's setup). That one choice lets every planner
+/// index its tree with a k-d tree, and lets planners sample x_rand directly in the embedding.
 #pragma once
 
 #include <string>
@@ -18,8 +19,8 @@ namespace physplan {
 
 class StateSpace {
  public:
-  // `low` and `high` bound every coordinate (a state outside them is invalid); `metric` embeds a
-  // state for distances. `names` (optional) labels coordinates in messages and output files.
+  /// `low` and `high` bound every coordinate (a state outside them is invalid); `metric` embeds a
+  /// state for distances. `names` (optional) labels coordinates in messages and output files.
   StateSpace(std::vector<Real> low, std::vector<Real> high, CoordinateProjection metric,
              std::vector<std::string> names = {});
 
@@ -29,12 +30,12 @@ class StateSpace {
   const std::string& name(int i) const { return names_[i]; }
   bool within_bounds(StateView x) const;
 
-  // The metric embedding and the distance it induces.
+  /// The metric embedding and the distance it induces.
   const CoordinateProjection& metric() const { return metric_; }
   int metric_dimension() const { return metric_.dimension(); }
   void to_metric(StateView x, MutableStateView key) const { metric_.project(x, key); }
   Real distance(StateView a, StateView b) const;
-  // Uniform sample in the embedding's box: this is x_rand for RRT-like planners.
+  /// Uniform sample in the embedding's box: this is x_rand for RRT-like planners.
   void sample_metric(Rng& rng, MutableStateView key) const;
 
  private:

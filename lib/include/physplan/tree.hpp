@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The planner's tree as flat arrays: node i has a state, the control and number of steps that
-// reached it from its parent, and the parent's index (kNoIndex for the root). No node objects,
-// no pointers: a tree of 100k states of 70 numbers is one vector of 7M doubles.
+/// @file
+/// The planner's tree as flat arrays: node i has a state, the control and number of steps that
+/// reached it from its parent, and the parent's index (kNoIndex for the root). No node objects,
+/// no pointers: a tree of 100k states of 70 numbers is one vector of 7M doubles.
 #pragma once
 
 #include <vector>
@@ -13,9 +14,9 @@ namespace physplan {
 
 class Tree {
  public:
-  // Room for this many nodes is reserved at construction. It is only address space (pages are
-  // touched as the tree grows), and it spares a growing tree the copies, and the page faults of
-  // each copy, of vector doubling below this size.
+  /// Room for this many nodes is reserved at construction. It is only address space (pages are
+  /// touched as the tree grows), and it spares a growing tree the copies, and the page faults of
+  /// each copy, of vector doubling below this size.
   static constexpr Index kInitialCapacity = 1 << 15;
 
   Tree(int state_dimension, int control_dimension);
@@ -40,10 +41,10 @@ class Tree {
   Index parent(Index i) const { return parents_[i]; }
   Index depth(Index i) const;
 
-  // The control path from the root to node `i`.
+  /// The control path from the root to node `i`.
   ControlPath path_to(Index i, Real step_size) const;
 
-  // Bytes held per node (states, controls, steps, parent), for the memory figures.
+  /// Bytes held per node (states, controls, steps, parent), for the memory figures.
   std::size_t bytes_per_node() const {
     return sizeof(Real) * static_cast<std::size_t>(state_dim_ + control_dim_) + sizeof(int) +
            sizeof(Index);

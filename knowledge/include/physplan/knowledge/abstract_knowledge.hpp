@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Abstract knowledge: what is known about a scene before planning starts, derived once from it.
-// In the paper's planner (Muhayyuddin et al. 2015) this came from an ontology queried with
-// Prolog; here it is a plain struct a student can print.
-//
-//   - each body's category: fixed, free (pushable any way) or constrained (pushable only along
-//     one axis), and, for constrained bodies, that axis and the manipulation regions: the faces
-//     the robot may push them from (those whose normal is along the axis);
-//   - whether the goal region is occupied, and by which body.
+/// @file
+/// Abstract knowledge: what is known about a scene before planning starts, derived once from it.
+/// In the paper's planner (Muhayyuddin et al. 2015) this came from an ontology queried with
+/// Prolog; here it is a plain struct a student can print.
+///
+///   - each body's category: fixed, free (pushable any way) or constrained (pushable only along
+///     one axis), and, for constrained bodies, that axis and the manipulation regions: the faces
+///     the robot may push them from (those whose normal is along the axis);
+///   - whether the goal region is occupied, and by which body.
 #pragma once
 
 #include <cstdint>
@@ -21,46 +22,46 @@
 
 namespace physplan::knowledge {
 
-// A face of a constrained body from which the robot may push it.
+/// A face of a constrained body from which the robot may push it.
 struct ManipulationRegion {
-  Eigen::Vector2d a_body, b_body;  // the face's end points, body frame
-  Eigen::Vector2d outward_body;    // the face's outward unit normal, body frame
+  Eigen::Vector2d a_body, b_body;  ///< the face's end points, body frame
+  Eigen::Vector2d outward_body;    ///< the face's outward unit normal, body frame
 };
 
 struct BodyKnowledge {
-  int body = -1;  // index in scene.bodies
+  int body = -1;  ///< index in scene.bodies
   std::string name;
   physics::Category category = physics::Category::kFixed;
-  int state_offset = -1;  // where its 13 numbers start in a state; -1 for fixed bodies
-  // Constrained bodies: the allowed axis, and the frame it is given in (scene file).
+  int state_offset = -1;  ///< where its 13 numbers start in a state; -1 for fixed bodies
+  /// Constrained bodies: the allowed axis, and the frame it is given in (scene file).
   physics::AxisFrame axis_frame = physics::AxisFrame::kWorld;
-  Eigen::Vector2d axis_world = Eigen::Vector2d::UnitX();  // at the initial pose
+  Eigen::Vector2d axis_world = Eigen::Vector2d::UnitX();  ///< at the initial pose
   Eigen::Vector2d axis_body = Eigen::Vector2d::UnitX();
   std::vector<ManipulationRegion> regions;
-  // The pose at the start: the reference for drift along / across the axis.
+  /// The pose at the start: the reference for drift along / across the axis.
   Eigen::Vector2d initial_position = Eigen::Vector2d::Zero();
-  double initial_yaw = 0.0;  // rad
+  double initial_yaw = 0.0;  ///< rad
 };
 
 struct AbstractKnowledge {
-  std::vector<BodyKnowledge> bodies;  // one per scene body, in scene order
-  int goal_occupied_by = -1;          // scene body index overlapping the goal disc, or -1
+  std::vector<BodyKnowledge> bodies;  ///< one per scene body, in scene order
+  int goal_occupied_by = -1;          ///< scene body index overlapping the goal disc, or -1
   Eigen::Vector2d goal_position = Eigen::Vector2d::Zero();
   double goal_radius = 0.0;
   physics::StateBounds bounds;
   int robot_state_offset = 0;
 
   const BodyKnowledge& body(int index) const { return bodies[static_cast<std::size_t>(index)]; }
-  // A readable summary: one line per movable body, and the goal.
+  /// A readable summary: one line per movable body, and the goal.
   std::string describe() const;
 };
 
-// `angle_tolerance_deg`: a face is a manipulation region when its normal is within this angle of
-// the allowed axis.
+/// `angle_tolerance_deg`: a face is a manipulation region when its normal is within this angle of
+/// the allowed axis.
 AbstractKnowledge derive_abstract_knowledge(const physics::PushSystem& system,
                                             double angle_tolerance_deg = 10.0);
 
-// The yaw (rotation about z, rad) of a unit quaternion (w, x, y, z): lib's angles.hpp.
+/// The yaw (rotation about z, rad) of a unit quaternion (w, x, y, z): lib's angles.hpp.
 using physplan::yaw_of;
 
 }  // namespace physplan::knowledge

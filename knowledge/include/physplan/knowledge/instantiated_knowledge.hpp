@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Instantiated knowledge: the per-step view the rules reason over, updated at every propagation
-// step from the state and that step's contacts: who touches whom, where, with which normal in
-// the touched body's frame (asked per contact), and how each body moved during the step.
+/// @file
+/// Instantiated knowledge: the per-step view the rules reason over, updated at every propagation
+/// step from the state and that step's contacts: who touches whom, where, with which normal in
+/// the touched body's frame (asked per contact), and how each body moved during the step.
 #pragma once
 
 #include <span>
@@ -15,31 +16,31 @@
 namespace physplan::knowledge {
 
 struct BodyMotion {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();      // after the step
-  double yaw = 0.0;                                        // after the step, rad
-  Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  // during the step
-  double yaw_change = 0.0;                                 // during the step, rad
-  double z = 0.0;                                          // height of the centre
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();      ///< after the step
+  double yaw = 0.0;                                        ///< after the step, rad
+  Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  ///< during the step
+  double yaw_change = 0.0;                                 ///< during the step, rad
+  double z = 0.0;                                          ///< height of the centre
 };
 
 class InstantiatedKnowledge {
  public:
   explicit InstantiatedKnowledge(const AbstractKnowledge& abstract);
 
-  // Refreshes everything for the step before -> after whose resulting contacts are `contacts`.
-  // `before` may be empty (a state on its own: no motion).
+  /// Refreshes everything for the step before -> after whose resulting contacts are `contacts`.
+  /// `before` may be empty (a state on its own: no motion).
   void update(StateView before, StateView after, std::span<const physics::Contact> contacts);
 
   const AbstractKnowledge& abstract() const { return abstract_; }
-  // Who touches whom after the step: the contacts as physics found them (not copied; valid until
-  // the next update).
+  /// Who touches whom after the step: the contacts as physics found them (not copied; valid until
+  /// the next update).
   std::span<const physics::Contact> contacts() const { return contacts_; }
-  // The horizontal part of a contact's unit normal (pointing from c.a into c.b) in c.b's body
-  // frame, so that "which face was touched" does not depend on how b has turned (the world frame
-  // for the floor and for fixed bodies, which never turn). It is not renormalised: a mostly
-  // vertical contact has a short normal here and never passes for a push on a side face.
+  /// The horizontal part of a contact's unit normal (pointing from c.a into c.b) in c.b's body
+  /// frame, so that "which face was touched" does not depend on how b has turned (the world frame
+  /// for the floor and for fixed bodies, which never turn). It is not renormalised: a mostly
+  /// vertical contact has a short normal here and never passes for a push on a side face.
   Eigen::Vector2d normal_in_b(const physics::Contact& c) const;
-  // Motion of a movable scene body (index in scene.bodies); for fixed ones, their pose.
+  /// Motion of a movable scene body (index in scene.bodies); for fixed ones, their pose.
   const BodyMotion& motion(int body) const { return motion_[static_cast<std::size_t>(body)]; }
   const BodyMotion& robot() const { return robot_; }
   StateView state() const { return after_; }

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The rule set: the rules of one scene, plugged into the push propagator's per-step hook. After
-// each propagation step that passed physics' own checks, the rules are asked in order; the first
-// that fails rejects the step, propagation ends there and the valid prefix is kept. Each rule
-// counts the steps it rejected, and explain() says why a given step would be rejected.
-//
-//   physics::PushSystem system(scene);
-//   knowledge::AbstractKnowledge k = knowledge::derive_abstract_knowledge(system);
-//   knowledge::RuleSet rules = knowledge::RuleSet::paper_rules(k);
-//   system.set_validator(&rules);   // rules must outlive the planning
+/// @file
+/// The rule set: the rules of one scene, plugged into the push propagator's per-step hook. After
+/// each propagation step that passed physics' own checks, the rules are asked in order; the first
+/// that fails rejects the step, propagation ends there and the valid prefix is kept. Each rule
+/// counts the steps it rejected, and explain() says why a given step would be rejected.
+///
+///   physics::PushSystem system(scene);
+///   knowledge::AbstractKnowledge k = knowledge::derive_abstract_knowledge(system);
+///   knowledge::RuleSet rules = knowledge::RuleSet::paper_rules(k);
+///   system.set_validator(&rules);   // rules must outlive the planning
 #pragma once
 
 #include <cstdint>
@@ -33,28 +34,28 @@ struct RuleExplanation {
 class RuleSet final : public physics::StepValidator {
  public:
   explicit RuleSet(const AbstractKnowledge& knowledge);
-  // The paper's three rules, in the order listed in rules.hpp.
+  /// The paper's three rules, in the order listed in rules.hpp.
   static RuleSet paper_rules(const AbstractKnowledge& knowledge, RuleTolerances tolerances = {});
 
   void add(std::unique_ptr<Rule> rule);
   std::size_t size() const { return rules_.size(); }
   const Rule& rule(std::size_t i) const { return *rules_[i]; }
 
-  // physics::StepValidator
+  /// physics::StepValidator
   bool is_step_valid(StateView before, StateView after,
                      std::span<const physics::Contact> contacts) override;
   bool is_state_valid(StateView x, std::span<const physics::Contact> contacts) override;
 
-  // Every rule's verdict on a step (all rules, not only the first failing), without counting.
+  /// Every rule's verdict on a step (all rules, not only the first failing), without counting.
   std::vector<RuleExplanation> explain(StateView before, StateView after,
                                        std::span<const physics::Contact> contacts) const;
-  // The last rejection: which rule, and why.
+  /// The last rejection: which rule, and why.
   const RuleExplanation& last_rejection() const { return last_rejection_; }
 
   std::int64_t steps_checked() const { return steps_checked_; }
   std::vector<RuleCount> counts() const;
   void reset_counts();
-  // "axis-only rejected 31.0 % of 1200 steps; in-bounds rejected 0.0 % of 1200 steps; ..."
+  /// "axis-only rejected 31.0 % of 1200 steps; in-bounds rejected 0.0 % of 1200 steps; ..."
   std::string report() const;
 
  private:

@@ -1,24 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The paper's evaluation criteria (Muhayyuddin, Akbari, Rosell, ROBOT 2015, section 3), computed
-// exactly on a re-simulated Trajectory. Units: forces in N, times in s, lengths in the scene's
-// unit L (the paper's scenes use nominal millimetres; the point mass uses metres).
-//
-//   action      A = sum_i |f_i| dt_i eps_i        [N s L]
-//               f_i the force of segment i, dt_i its duration, eps_i the distance the robot
-//               covers in it (arc length over the recorded steps).
-//   power       P = sum_i (f_i . d_i) / dt_i      [N L / s]
-//               d_i the robot's displacement vector over segment i.
-//   smoothness  S = integral of |jerk|^2 dt       [L^2 / s^5]
-//               jerk by the third backward difference of the position at the propagation
-//               step: j_k = (p_k - 3 p_{k-1} + 3 p_{k-2} - p_{k-3}) / dt^3, summed as
-//               S = sum_k |j_k|^2 dt over every k where the four positions exist. Where the
-//               force switches, the true jerk is impulsive (a Dirac); the finite difference
-//               turns each switch of size delta a = |delta f| / m into spikes that add about
-//               delta a^2 / dt to S (delta a^2 / (2 dt) under the point mass's exact integrator,
-//               which spreads it over two windows; delta a^2 / dt under ODE's semi-implicit
-//               Euler, one window). So S grows with the number and size of force switches and
-//               scales as 1/dt: compare S only at one dt.
-//   also        duration [s], robot path length [L], number of segments.
+/// @file
+/// The paper's evaluation criteria (Muhayyuddin, Akbari, Rosell, ROBOT 2015, section 3), computed
+/// exactly on a re-simulated Trajectory. Units: forces in N, times in s, lengths in the scene's
+/// unit L (the paper's scenes use nominal millimetres; the point mass uses metres).
+///
+///   action      A = sum_i |f_i| dt_i eps_i        [N s L]
+///               f_i the force of segment i, dt_i its duration, eps_i the distance the robot
+///               covers in it (arc length over the recorded steps).
+///   power       P = sum_i (f_i . d_i) / dt_i      [N L / s]
+///               d_i the robot's displacement vector over segment i.
+///   smoothness  S = integral of |jerk|^2 dt       [L^2 / s^5]
+///               jerk by the third backward difference of the position at the propagation
+///               step: j_k = (p_k - 3 p_{k-1} + 3 p_{k-2} - p_{k-3}) / dt^3, summed as
+///               S = sum_k |j_k|^2 dt over every k where the four positions exist. Where the
+///               force switches, the true jerk is impulsive (a Dirac); the finite difference
+///               turns each switch of size delta a = |delta f| / m into spikes that add about
+///               delta a^2 / dt to S (delta a^2 / (2 dt) under the point mass's exact integrator,
+///               which spreads it over two windows; delta a^2 / dt under ODE's semi-implicit
+///               Euler, one window). So S grows with the number and size of force switches and
+///               scales as 1/dt: compare S only at one dt.
+///   also        duration [s], robot path length [L], number of segments.
 #pragma once
 
 #include "physplan/metrics/trajectory.hpp"

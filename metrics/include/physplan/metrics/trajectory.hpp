@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The re-simulated trajectory that every metric is computed on: a solution's controls replayed
-// from the start state, with the robot's position and the applied force recorded at every
-// propagation step (not only at the tree's nodes).
+/// @file
+/// The re-simulated trajectory that every metric is computed on: a solution's controls replayed
+/// from the start state, with the robot's position and the applied force recorded at every
+/// propagation step (not only at the tree's nodes).
 #pragma once
 
 #include <vector>
@@ -12,26 +13,26 @@
 namespace physplan::metrics {
 
 struct Trajectory {
-  Real dt = 0.0;                   // one propagation step [s]
-  std::vector<Real> x, y;          // robot position at t = k dt, k = 0..steps (start included)
-  std::vector<Real> fx, fy;        // force applied during step k (k = 0..steps-1) [N]
-  std::vector<int> segment;        // which path segment step k belongs to
-  std::vector<int> segment_begin;  // first step of each segment; segment_begin.back() = steps
-  bool all_steps_valid = true;     // the propagator accepted every step of the replay
+  Real dt = 0.0;                   ///< one propagation step [s]
+  std::vector<Real> x, y;          ///< robot position at t = k dt, k = 0..steps (start included)
+  std::vector<Real> fx, fy;        ///< force applied during step k (k = 0..steps-1) [N]
+  std::vector<int> segment;        ///< which path segment step k belongs to
+  std::vector<int> segment_begin;  ///< first step of each segment; segment_begin.back() = steps
+  bool all_steps_valid = true;     ///< the propagator accepted every step of the replay
 
   int steps() const { return static_cast<int>(fx.size()); }
   int segments() const { return static_cast<int>(segment_begin.size()) - 1; }
 };
 
-// Where the robot's position and force live: state coordinates of x and y, control axes of
-// fx and fy. The defaults fit both the point mass and the push world (robot first).
+/// Where the robot's position and force live: state coordinates of x and y, control axes of
+/// fx and fy. The defaults fit both the point mass and the push world (robot first).
 struct RobotLayout {
   int x = 0, y = 1;
   int fx = 0, fy = 1;
 };
 
-// Replays `path` from its first state under `problem`'s propagator (segments chained, as the
-// robot would execute them) and records every step.
+/// Replays `path` from its first state under `problem`'s propagator (segments chained, as the
+/// robot would execute them) and records every step.
 Trajectory record(const Problem& problem, const ControlPath& path, RobotLayout layout = {});
 
 }  // namespace physplan::metrics

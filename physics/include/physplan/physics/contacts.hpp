@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Contacts: the one collision layer of the push world. Given the poses of the movable bodies
-// (robot first), it lists every contact between the robot, the movable bodies, the fixed
-// geometry and the floor: point, normal, depth. The world turns the list into ODE contact joints
-// for the next step, and the propagator hands the same list to the validity rules.
-//
-// Who finds what:
-//   - FCL finds contacts between shapes (sphere, box, convex prism/polygon), after a cheap
-//     bounding-box test per pair. Fixed bodies are FCL objects with a constant pose.
-//   - The floor (z = 0) is handled here, not by FCL: FCL's box-halfspace test returns a single
-//     point, and a cube resting on one point tips and spins. Instead every corner of a box or
-//     prism below kFloorMargin is a contact, so a cube resting flat has its 4 bottom corners in
-//     contact and slides without tipping; a sphere touches at its lowest point.
+/// @file
+/// Contacts: the one collision layer of the push world. Given the poses of the movable bodies
+/// (robot first), it lists every contact between the robot, the movable bodies, the fixed
+/// geometry and the floor: point, normal, depth. The world turns the list into ODE contact joints
+/// for the next step, and the propagator hands the same list to the validity rules.
+///
+/// Who finds what:
+///   - FCL finds contacts between shapes (sphere, box, convex prism/polygon), after a cheap
+///     bounding-box test per pair. Fixed bodies are FCL objects with a constant pose.
+///   - The floor (z = 0) is handled here, not by FCL: FCL's box-halfspace test returns a single
+///     point, and a cube resting on one point tips and spins. Instead every corner of a box or
+///     prism below kFloorMargin is a contact, so a cube resting flat has its 4 bottom corners in
+///     contact and slides without tipping; a sphere touches at its lowest point.
 #pragma once
 
 #include <memory>
@@ -24,41 +25,41 @@
 
 namespace physplan::physics {
 
-// Who takes part in a contact: a scene body index (0, 1, ...), the robot, or the floor.
+/// Who takes part in a contact: a scene body index (0, 1, ...), the robot, or the floor.
 inline constexpr int kRobotId = -1;
 inline constexpr int kFloorId = -2;
 
-// A floor contact is made for every corner closer to the floor than this (in length units).
-// It lets a resting body keep its support contacts from one step to the next (the contact's depth
-// is then 0: ODE stops the body sinking without pushing it up), instead of alternately falling
-// and bouncing; it is much less than gravity's drop in one 0.07 s step (9.8 * 0.07^2 = 0.048).
+/// A floor contact is made for every corner closer to the floor than this (in length units).
+/// It lets a resting body keep its support contacts from one step to the next (the contact's depth
+/// is then 0: ODE stops the body sinking without pushing it up), instead of alternately falling
+/// and bouncing; it is much less than gravity's drop in one 0.07 s step (9.8 * 0.07^2 = 0.048).
 inline constexpr double kFloorMargin = 1e-3;
 
-// One contact, in physplan's terms: FCL's contacts and the floor's are turned into these once,
-// in collide(), because FCL stays private to this module and the floor is not FCL's; the world
-// turns each into an ODE contact joint (dContact, what dJointCreateContact takes), and the rules
-// read them as they are.
+/// One contact, in physplan's terms: FCL's contacts and the floor's are turned into these once,
+/// in collide(), because FCL stays private to this module and the floor is not FCL's; the world
+/// turns each into an ODE contact joint (dContact, what dJointCreateContact takes), and the rules
+/// read them as they are.
 struct Contact {
-  int a = kRobotId;          // never the floor
-  int b = kFloorId;          // a fixed body, a movable body later in slot order, or kFloorId
-                             // (a is the robot or a movable body: the one that moves)
-  Eigen::Vector3d position;  // world frame
-  Eigen::Vector3d normal;    // unit, pointing from a towards b (FCL's convention)
-  double depth = 0.0;        // penetration, >= 0
+  int a = kRobotId;          ///< never the floor
+  int b = kFloorId;          ///< a fixed body, a movable body later in slot order, or kFloorId
+                             ///< (a is the robot or a movable body: the one that moves)
+  Eigen::Vector3d position;  ///< world frame
+  Eigen::Vector3d normal;    ///< unit, pointing from a towards b (FCL's convention)
+  double depth = 0.0;        ///< penetration, >= 0
 
   bool involves(int who) const { return a == who || b == who; }
 };
 
-// The pose of a body: where its centre is (translation()) and how it is turned (linear(), a
-// rotation matrix), as the rigid transform FCL reads (fcl::Transform3d is this very type), so
-// nothing is converted between the world and FCL. Like every Eigen matrix it starts
-// uninitialised: begin from BodyPose::Identity().
+/// The pose of a body: where its centre is (translation()) and how it is turned (linear(), a
+/// rotation matrix), as the rigid transform FCL reads (fcl::Transform3d is this very type), so
+/// nothing is converted between the world and FCL. Like every Eigen matrix it starts
+/// uninitialised: begin from BodyPose::Identity().
 using BodyPose = Eigen::Isometry3d;
 
 class ContactGenerator {
  public:
-  // Movable participants, in the order of poses given to collide(): slot 0 is the robot, slot
-  // i > 0 is scene body movable_bodies()[i - 1].
+  /// Movable participants, in the order of poses given to collide(): slot 0 is the robot, slot
+  /// i > 0 is scene body movable_bodies()[i - 1].
   explicit ContactGenerator(const Scene& scene);
   ~ContactGenerator();
   ContactGenerator(const ContactGenerator&) = delete;
@@ -66,21 +67,21 @@ class ContactGenerator {
 
   const std::vector<int>& movable_bodies() const { return movable_; }
   int slot_count() const { return static_cast<int>(movable_.size()) + 1; }
-  // The participant id of a slot: kRobotId for slot 0, else the scene body index.
+  /// The participant id of a slot: kRobotId for slot 0, else the scene body index.
   int id_of_slot(int slot) const { return slot == 0 ? kRobotId : movable_[slot - 1]; }
 
-  // Replaces `out` with every contact at the given poses (one per slot), in a fixed order: for
-  // each slot (the robot first) its contacts with the fixed bodies, then with the later slots;
-  // then every slot's floor contacts. The order is part of the determinism: ODE's result depends
-  // on the order of its contact joints.
-  //
-  // Returns how many contacts FCL reported without a finite point and depth and a unit normal
-  // (libccd gives a zero normal when two shapes touch exactly): they are left out of `out`, and
-  // the world refuses to step a configuration that has any (ODE would abort on them).
+  /// Replaces `out` with every contact at the given poses (one per slot), in a fixed order: for
+  /// each slot (the robot first) its contacts with the fixed bodies, then with the later slots;
+  /// then every slot's floor contacts. The order is part of the determinism: ODE's result depends
+  /// on the order of its contact joints.
+  ///
+  /// Returns how many contacts FCL reported without a finite point and depth and a unit normal
+  /// (libccd gives a zero normal when two shapes touch exactly): they are left out of `out`, and
+  /// the world refuses to step a configuration that has any (ODE would abort on them).
   int collide(std::span<const BodyPose> poses, std::vector<Contact>& out) const;
 
  private:
-  struct Impl;  // the FCL objects, hidden so that FCL stays a private dependency
+  struct Impl;  ///< the FCL objects, hidden so that FCL stays a private dependency
   std::unique_ptr<Impl> impl_;
   std::vector<int> movable_;
 };

@@ -1,44 +1,45 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The push world: one ODE world holding the robot and the movable bodies as ODE bodies, the fixed
-// bodies as static FCL geometry (they never move, so they are not ODE bodies at all), and the
-// contacts between them (contacts.hpp). One World per planner: it is not thread-safe, and needs
-// nothing global beyond ODE's one-time initialisation and its message handler (trap 4 below), so
-// worlds in different threads do not affect each other's results.
-//
-// Each World has its own ODE threading implementation: ODE's default one is shared by every
-// world in the process, without locks, so two worlds stepping in two threads would crash.
-//
-// A state is 13 numbers per movable body, the robot first (slot 0), then the movable bodies in
-// scene order:  x y z,  qw qx qy qz,  vx vy vz,  wx wy wz  (position, orientation as a unit
-// quaternion, linear and angular velocity, all in the world frame).
-//
-// Four ODE traps, and what the world does about them:
-//   1. dWorldQuickStep reorders constraints with ODE's process-global random generator, so the
-//      same state and control give different results unless dRandSetSeed is called before every
-//      step, and worlds in parallel threads race on that generator. The world steps with
-//      dWorldStep (the exact Dantzig LCP solver: deterministic, and on these scenes faster
-//      too); a scene may ask for quick_step, and then the generator is reseeded before each
-//      step (deterministic in one thread, NOT safe with several worlds in parallel).
-//   2. dBodySetQuaternion normalises its argument, and normalising a unit quaternion again may
-//      change its last bits, so "read a state, write it back" would not restore the world
-//      exactly. The world keeps every quaternion *canonical*: after each step and each write it
-//      re-sets the quaternion until ODE's normalisation leaves its bits unchanged. Writing a
-//      state the world produced then restores exactly the world that produced it (position,
-//      quaternion, and the rotation matrix ODE derives from it), so propagating 20 steps, or 10
-//      steps and then 10 more from the stored state, gives the same bits.
-//   3. ODE aborts the whole process (dDebug: "!bSafeNormalize4Fault" failed in dxNormalize4())
-//      when it is asked to normalise a zero or NaN quaternion, which happens whenever a NaN
-//      reaches a body: a contact joint without a unit normal (libccd reports a zero normal when
-//      two shapes touch exactly, and ODE then builds NaN friction directions), a non-finite force,
-//      or a degenerate state written in. The world never hands ODE such input: a configuration
-//      with any of them is *degenerate*, and step() refuses to integrate it (see degenerate()).
-//   4. When its LCP solver fails, dWorldStep returns as if nothing happened (with some
-//      constraint forces zeroed) and says so only through ODE's message handler, which is one
-//      function for the whole process and is given no pointer to the world that is stepping.
-//      The handler (installed once by ensure_ode_initialised) raises a thread-local flag; step()
-//      clears the flag right before dWorldStep and reads it right after, on the same thread, so
-//      the flag belongs to that one call and nothing of it outlives the step. step() returns
-//      what happened (StepResult).
+/// @file
+/// The push world: one ODE world holding the robot and the movable bodies as ODE bodies, the fixed
+/// bodies as static FCL geometry (they never move, so they are not ODE bodies at all), and the
+/// contacts between them (contacts.hpp). One World per planner: it is not thread-safe, and needs
+/// nothing global beyond ODE's one-time initialisation and its message handler (trap 4 below), so
+/// worlds in different threads do not affect each other's results.
+///
+/// Each World has its own ODE threading implementation: ODE's default one is shared by every
+/// world in the process, without locks, so two worlds stepping in two threads would crash.
+///
+/// A state is 13 numbers per movable body, the robot first (slot 0), then the movable bodies in
+/// scene order:  x y z,  qw qx qy qz,  vx vy vz,  wx wy wz  (position, orientation as a unit
+/// quaternion, linear and angular velocity, all in the world frame).
+///
+/// Four ODE traps, and what the world does about them:
+///   1. dWorldQuickStep reorders constraints with ODE's process-global random generator, so the
+///      same state and control give different results unless dRandSetSeed is called before every
+///      step, and worlds in parallel threads race on that generator. The world steps with
+///      dWorldStep (the exact Dantzig LCP solver: deterministic, and on these scenes faster
+///      too); a scene may ask for quick_step, and then the generator is reseeded before each
+///      step (deterministic in one thread, NOT safe with several worlds in parallel).
+///   2. dBodySetQuaternion normalises its argument, and normalising a unit quaternion again may
+///      change its last bits, so "read a state, write it back" would not restore the world
+///      exactly. The world keeps every quaternion *canonical*: after each step and each write it
+///      re-sets the quaternion until ODE's normalisation leaves its bits unchanged. Writing a
+///      state the world produced then restores exactly the world that produced it (position,
+///      quaternion, and the rotation matrix ODE derives from it), so propagating 20 steps, or 10
+///      steps and then 10 more from the stored state, gives the same bits.
+///   3. ODE aborts the whole process (dDebug: "!bSafeNormalize4Fault" failed in dxNormalize4())
+///      when it is asked to normalise a zero or NaN quaternion, which happens whenever a NaN
+///      reaches a body: a contact joint without a unit normal (libccd reports a zero normal when
+///      two shapes touch exactly, and ODE then builds NaN friction directions), a non-finite force,
+///      or a degenerate state written in. The world never hands ODE such input: a configuration
+///      with any of them is *degenerate*, and step() refuses to integrate it (see degenerate()).
+///   4. When its LCP solver fails, dWorldStep returns as if nothing happened (with some
+///      constraint forces zeroed) and says so only through ODE's message handler, which is one
+///      function for the whole process and is given no pointer to the world that is stepping.
+///      The handler (installed once by ensure_ode_initialised) raises a thread-local flag; step()
+///      clears the flag right before dWorldStep and reads it right after, on the same thread, so
+///      the flag belongs to that one call and nothing of it outlives the step. step() returns
+///      what happened (StepResult).
 #pragma once
 
 #include <span>
@@ -52,21 +53,21 @@
 
 namespace physplan::physics {
 
-inline constexpr int kBodyStateSize = 13;  // x y z, qw qx qy qz, vx vy vz, wx wy wz
-// Offsets within one body's 13 numbers.
+inline constexpr int kBodyStateSize = 13;  ///< x y z, qw qx qy qz, vx vy vz, wx wy wz
+/// Offsets within one body's 13 numbers.
 inline constexpr int kPos = 0, kQuat = 3, kLinVel = 7, kAngVel = 10;
 
-// What one World::step did. The push propagator takes a step only when it is kOk.
+/// What one World::step did. The push propagator takes a step only when it is kOk.
 enum class StepResult {
-  kOk,            // integrated; the new configuration is sound
-  kSolverFailed,  // integrated, but ODE's LCP solver failed and zeroed some constraint forces
-  kDegenerate,    // integrated into a configuration ODE must not step from (see degenerate())
-  kRefused,       // not integrated: the world was degenerate or the force not finite; unchanged
+  kOk,            ///< integrated; the new configuration is sound
+  kSolverFailed,  ///< integrated, but ODE's LCP solver failed and zeroed some constraint forces
+  kDegenerate,    ///< integrated into a configuration ODE must not step from (see degenerate())
+  kRefused,       ///< not integrated: the world was degenerate or the force not finite; unchanged
 };
 const char* to_string(StepResult result);
 
-// dInitODE2 once per process (thread-safe) and ODE's per-thread data for the calling thread.
-// Every World calls it; call it yourself before using ODE directly (the tutorial does).
+/// dInitODE2 once per process (thread-safe) and ODE's per-thread data for the calling thread.
+/// Every World calls it; call it yourself before using ODE directly (the tutorial does).
 void ensure_ode_initialised();
 
 class World {
@@ -77,52 +78,52 @@ class World {
   World& operator=(const World&) = delete;
 
   const Scene& scene() const { return scene_; }
-  // Movable participants: slot 0 is the robot, slot i > 0 is scene body movable_bodies()[i - 1].
+  /// Movable participants: slot 0 is the robot, slot i > 0 is scene body movable_bodies()[i - 1].
   int slot_count() const { return static_cast<int>(bodies_.size()); }
   const std::vector<int>& movable_bodies() const { return contacts_gen_.movable_bodies(); }
   int state_dimension() const { return kBodyStateSize * slot_count(); }
-  // ODE steps per propagation step (1 for the paper's scenes).
+  /// ODE steps per propagation step (1 for the paper's scenes).
   int substeps() const { return substeps_; }
 
-  // A state is the planner's copy of the world (a planner keeps thousands of them); ODE keeps
-  // the one it integrates inside its bodies. write_state and read_state are the two copies
-  // between them.
-  //
-  // The state of the scene file: everything at rest on the floor at its pose, canonical.
+  /// A state is the planner's copy of the world (a planner keeps thousands of them); ODE keeps
+  /// the one it integrates inside its bodies. write_state and read_state are the two copies
+  /// between them.
+  ///
+  /// The state of the scene file: everything at rest on the floor at its pose, canonical.
   std::vector<Real> initial_state();
-  // Sets every body's position, orientation, velocities (orientation made canonical; forces
-  // cleared), then finds the contacts at that configuration. A body whose numbers are not all
-  // finite, or whose quaternion cannot be normalised, is put at rest at the origin instead (ODE
-  // would abort on it) and the world is degenerate until the next write_state.
+  /// Sets every body's position, orientation, velocities (orientation made canonical; forces
+  /// cleared), then finds the contacts at that configuration. A body whose numbers are not all
+  /// finite, or whose quaternion cannot be normalised, is put at rest at the origin instead (ODE
+  /// would abort on it) and the world is degenerate until the next write_state.
   void write_state(StateView x);
-  // Reads the full state back.
+  /// Reads the full state back.
   void read_state(MutableStateView x) const;
-  // One ODE step of scene.world.ode_step seconds: the force (fx, fy, 0) on the robot's centre,
-  // one contact joint per contact in contacts(), the solver, canonical quaternions; then the
-  // contacts at the new configuration. Returns what happened (StepResult).
-  //
-  // Resting bodies sit the step out (when scene.world.sleep_resting_bodies): a movable body
-  // (not the robot) slower than 1e-3 units/s and 1e-3 rad/s, upright, touched by nothing but the
-  // floor, stays exactly where it is with zero velocity, and ODE does not solve its floor
-  // contacts. Left to ODE it would creep by less than a micro-unit a step (its contacts are
-  // springs); frozen, it costs nothing, so a step's price is that of the bodies in motion. The
-  // rule reads only the state, so it keeps propagation deterministic and "write the state, step"
-  // a function of the state.
-  //
-  // A degenerate world (see degenerate()), or a force that is not finite, is not given to ODE:
-  // the step is refused (StepResult::kRefused) and the world stays as it is.
+  /// One ODE step of scene.world.ode_step seconds: the force (fx, fy, 0) on the robot's centre,
+  /// one contact joint per contact in contacts(), the solver, canonical quaternions; then the
+  /// contacts at the new configuration. Returns what happened (StepResult).
+  ///
+  /// Resting bodies sit the step out (when scene.world.sleep_resting_bodies): a movable body
+  /// (not the robot) slower than 1e-3 units/s and 1e-3 rad/s, upright, touched by nothing but the
+  /// floor, stays exactly where it is with zero velocity, and ODE does not solve its floor
+  /// contacts. Left to ODE it would creep by less than a micro-unit a step (its contacts are
+  /// springs); frozen, it costs nothing, so a step's price is that of the bodies in motion. The
+  /// rule reads only the state, so it keeps propagation deterministic and "write the state, step"
+  /// a function of the state.
+  ///
+  /// A degenerate world (see degenerate()), or a force that is not finite, is not given to ODE:
+  /// the step is refused (StepResult::kRefused) and the world stays as it is.
   StepResult step(Real fx, Real fy);
-  // The contacts at the current configuration (they act during the next step).
+  /// The contacts at the current configuration (they act during the next step).
   std::span<const Contact> contacts() const { return contacts_; }
 
-  // Kinetic plus potential energy of every movable body (J in the scene's units).
+  /// Kinetic plus potential energy of every movable body (J in the scene's units).
   Real energy() const;
 
-  // Whether ODE must not step from the current configuration: FCL found a contact without a
-  // finite point and depth and a unit normal (it is left out of contacts()), or write_state was
-  // given a body it could not write. Such input would make ODE abort the process.
+  /// Whether ODE must not step from the current configuration: FCL found a contact without a
+  /// finite point and depth and a unit normal (it is left out of contacts()), or write_state was
+  /// given a body it could not write. Such input would make ODE abort the process.
   bool degenerate() const { return degenerate_; }
-  // Whether slot's body sat out the last step, at rest (see step()).
+  /// Whether slot's body sat out the last step, at rest (see step()).
   bool was_resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
 
   dWorldID ode_world() const { return world_; }
@@ -137,18 +138,18 @@ class World {
   Scene scene_;
   ContactGenerator contacts_gen_;
   dWorldID world_ = nullptr;
-  dThreadingImplementationID threading_ = nullptr;  // this world's own (see the constructor)
+  dThreadingImplementationID threading_ = nullptr;  ///< this world's own (see the constructor)
   dJointGroupID contact_group_ = nullptr;
-  std::vector<dBodyID> bodies_;              // per slot
-  std::vector<dBodyID> body_of_scene_body_;  // per scene body; null for fixed ones
-  std::vector<int> slot_of_scene_body_;      // per scene body; -1 for fixed ones
-  std::vector<char> resting_;                // per slot, during step()
-  bool degenerate_ = false;                  // see degenerate()
-  bool written_degenerate_ = false;          // write_state could not write some body
+  std::vector<dBodyID> bodies_;              ///< per slot
+  std::vector<dBodyID> body_of_scene_body_;  ///< per scene body; null for fixed ones
+  std::vector<int> slot_of_scene_body_;      ///< per scene body; -1 for fixed ones
+  std::vector<char> resting_;                ///< per slot, during step()
+  bool degenerate_ = false;                  ///< see degenerate()
+  bool written_degenerate_ = false;          ///< write_state could not write some body
   int substeps_ = 1;
-  std::vector<Real> mu_;  // Coulomb mu per pair of participants (see friction())
+  std::vector<Real> mu_;  ///< Coulomb mu per pair of participants (see friction())
   std::vector<Contact> contacts_;
-  std::vector<BodyPose> poses_;  // scratch of collide()
+  std::vector<BodyPose> poses_;  ///< scratch of collide()
 };
 
 }  // namespace physplan::physics

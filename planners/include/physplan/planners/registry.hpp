@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The planner registry: make a planner from its name and its settings written as text, so that
-// command lines, scene files and coursework can choose planners without recompiling.
-//
-//   auto planner = make_planner("rrt", problem, {{"goal_bias", "0.1"}, {"seed", "7"}});
-//
-// Unknown names and unknown or malformed settings throw std::invalid_argument naming them and
-// listing what is known. A user's own planner is added with register_planner().
-//
-// Whoever runs many planners on one problem (the benchmark) may compute once what they would
-// each compute alike, and hand it to each as SharedEstimates (make_planner's last argument; a
-// factory reads it as Parameters::shared()). A planner given none computes its own; one that
-// has no use for an estimate ignores it. The caller vouches that an estimate was made for this
-// problem (the same scene, start and validity checks); planners check what they can.
+/// @file
+/// The planner registry: make a planner from its name and its settings written as text, so that
+/// command lines, scene files and coursework can choose planners without recompiling.
+///
+///   auto planner = make_planner("rrt", problem, {{"goal_bias", "0.1"}, {"seed", "7"}});
+///
+/// Unknown names and unknown or malformed settings throw std::invalid_argument naming them and
+/// listing what is known. A user's own planner is added with register_planner().
+///
+/// Whoever runs many planners on one problem (the benchmark) may compute once what they would
+/// each compute alike, and hand it to each as SharedEstimates (make_planner's last argument; a
+/// factory reads it as Parameters::shared()). A planner given none computes its own; one that
+/// has no use for an estimate ignores it. The caller vouches that an estimate was made for this
+/// problem (the same scene, start and validity checks); planners check what they can.
 #pragma once
 
 #include <charconv>
@@ -32,21 +33,21 @@
 
 namespace physplan {
 
-// Settings as text, e.g. {"goal_bias", "0.05"}. Each factory reads what it knows through
-// Parameters and rejects the rest.
+/// Settings as text, e.g. {"goal_bias", "0.05"}. Each factory reads what it knows through
+/// Parameters and rejects the rest.
 using ParameterMap = std::map<std::string, std::string>;
 
 struct SharedEstimates {
-  // SyCLoP's free volume per region (syclop::measure_free_volume() on the problem with the
-  // default decomposition settings, or those the SyCLoP planners are given).
+  /// SyCLoP's free volume per region (syclop::measure_free_volume() on the problem with the
+  /// default decomposition settings, or those the SyCLoP planners are given).
   std::optional<syclop::FreeVolume> syclop_free_volume;
 };
 
 class Parameters {
  public:
   Parameters(std::string planner, ParameterMap values, SharedEstimates shared = {});
-  // The setting `key` read as a number of the fallback's type (an integer: within that type's
-  // range), or `fallback` when it is not given; other text throws, naming the setting.
+  /// The setting `key` read as a number of the fallback's type (an integer: within that type's
+  /// range), or `fallback` when it is not given; other text throws, naming the setting.
   Real get_real(const std::string& key, Real fallback) { return get_number(key, fallback); }
   template <std::integral Int>
   Int get_int(const std::string& key, Int fallback) {
@@ -56,7 +57,7 @@ class Parameters {
     return get_number(key, fallback);
   }
   std::string get_string(const std::string& key, const std::string& fallback);
-  // Throws if any key was never read: a typo is an error, never a silent default.
+  /// Throws if any key was never read: a typo is an error, never a silent default.
   void reject_unknown() const;
   const SharedEstimates& shared() const { return shared_; }
 
@@ -70,7 +71,7 @@ class Parameters {
   std::vector<std::string> known_;
 };
 
-// One parser for every kind of number (get_real, get_int, get_seed).
+/// One parser for every kind of number (get_real, get_int, get_seed).
 template <class Number>
 Number Parameters::get_number(const std::string& key, Number fallback) {
   const std::string* text = find(key);
@@ -93,14 +94,14 @@ Number Parameters::get_number(const std::string& key, Number fallback) {
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const Problem&, Parameters&)>;
 
 struct PlannerEntry {
-  std::string name;         // e.g. "rrt"
-  std::string description;  // one line
+  std::string name;         ///< e.g. "rrt"
+  std::string description;  ///< one line
   PlannerFactory make;
 };
 
-// Adds a planner; throws if the name is taken.
+/// Adds a planner; throws if the name is taken.
 void register_planner(PlannerEntry entry);
-// The registered names, in registration order ("rrt", ...).
+/// The registered names, in registration order ("rrt", ...).
 std::vector<std::string> planner_names();
 bool has_planner(std::string_view name);
 const PlannerEntry& planner_entry(std::string_view name);

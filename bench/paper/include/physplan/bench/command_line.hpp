@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// physplan-bench's command line, parsed into what to do without doing any of it: every refusal
-// of a flag comes before any work, and the parser can be fuzzed on its own (fuzz/).
-//
-//   physplan-bench [--scenes paper_a,paper_b,paper_c | FILE.yaml ...] [--planners rrt,est,...]
-//                  [--runs N] [--time-limit SECONDS] [--seed S] [--workers N] [--out DIR]
-//                  [--resume] [--shard K/N] [--no-rules] [--memory-limit MB]
-//   physplan-bench merge DIR... --out DIR [--force]
-//
-// Numbers are read strictly: a whole number is digits only and in range ("--seed -1" and
-// "--runs 3x" are refused), "--shard" is exactly K/N, "--time-limit" a finite number.
+/// @file
+/// physplan-bench's command line, parsed into what to do without doing any of it: every refusal
+/// of a flag comes before any work, and the parser can be fuzzed on its own (fuzz/).
+///
+///   physplan-bench [--scenes paper_a,paper_b,paper_c | FILE.yaml ...] [--planners rrt,est,...]
+///                  [--runs N] [--time-limit SECONDS] [--seed S] [--workers N] [--out DIR]
+///                  [--resume] [--shard K/N] [--no-rules] [--memory-limit MB]
+///   physplan-bench merge DIR... --out DIR [--force]
+///
+/// Numbers are read strictly: a whole number is digits only and in range ("--seed -1" and
+/// "--runs 3x" are refused), "--shard" is exactly K/N, "--time-limit" a finite number.
 #pragma once
 
 #include <string>
@@ -21,35 +22,35 @@
 namespace physplan::bench {
 
 struct BenchCommand {
-  Config config;  // validated (runner.hpp's validate), scenes resolved
+  Config config;  ///< validated (runner.hpp's validate), scenes resolved
   bool resume = false;
 };
 struct MergeCommand {
   std::vector<std::string> dirs;
   std::string out;
-  bool force = false;  // replace the results already in `out`
+  bool force = false;  ///< replace the results already in `out`
 };
 struct HelpCommand {
-  std::string text;  // --help: print it and exit 0
+  std::string text;  ///< --help: print it and exit 0
 };
 using Command = std::variant<BenchCommand, MergeCommand, HelpCommand>;
 
-// `args`: the arguments after the program's name. Throws std::invalid_argument naming the flag
-// and what was expected.
+/// `args`: the arguments after the program's name. Throws std::invalid_argument naming the flag
+/// and what was expected.
 Command parse_command_line(const std::vector<std::string>& args);
 
-// Arguments stored as text, one a line (the fuzz target's input and its corpus files): the text
-// split at each newline, a newline at the very end closing the last argument.
+/// Arguments stored as text, one a line (the fuzz target's input and its corpus files): the text
+/// split at each newline, a newline at the very end closing the last argument.
 std::vector<std::string> arguments_from_text(std::string_view text);
 
-// The default per-run time limit [s]. Most runs take well under a second (bench/RESULTS.md), so
-// the default benchmark (3 scenes x 5 planners x 10 runs on 2 workers) ends in a minute or two;
-// the limit, the one of OMPL's reference run, only bounds a rare slow run. --time-limit 500
-// gives the paper's.
+/// The default per-run time limit [s]. Most runs take well under a second (bench/RESULTS.md), so
+/// the default benchmark (3 scenes x 5 planners x 10 runs on 2 workers) ends in a minute or two;
+/// the limit, the one of OMPL's reference run, only bounds a rare slow run. --time-limit 500
+/// gives the paper's.
 inline constexpr double kDefaultTimeLimit = 60.0;
-// The default address-space limit of a run's process [MB] for `workers` parallel runs: three
-// quarters of the machine's memory shared among them (0, no limit, if the memory is unknown or
-// the build uses AddressSanitizer).
+/// The default address-space limit of a run's process [MB] for `workers` parallel runs: three
+/// quarters of the machine's memory shared among them (0, no limit, if the memory is unknown or
+/// the build uses AddressSanitizer).
 std::int64_t default_memory_limit_mb(int workers);
 
 }  // namespace physplan::bench

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What physplan-bench records: the configuration of a benchmark, and one record per run. A run
-// is identified by (scene, planner, run index); its seed is derived from the base seed and that
-// identity, so a run gives the same result whichever worker, shard or resumed session runs it.
-// Records are stored one JSON object per line (results.jsonl), appended as each run finishes.
+/// @file
+/// What physplan-bench records: the configuration of a benchmark, and one record per run. A run
+/// is identified by (scene, planner, run index); its seed is derived from the base seed and that
+/// identity, so a run gives the same result whichever worker, shard or resumed session runs it.
+/// Records are stored one JSON object per line (results.jsonl), appended as each run finishes.
 #pragma once
 
 #include <cstdint>
@@ -17,108 +18,108 @@
 namespace physplan::bench {
 
 struct SceneRef {
-  std::string name;  // "paper_a", or the file's stem
-  std::string file;  // the YAML file (absolute or relative to where the benchmark started)
-  std::string hash;  // content_hash() of the file when the benchmark started
+  std::string name;  ///< "paper_a", or the file's stem
+  std::string file;  ///< the YAML file (absolute or relative to where the benchmark started)
+  std::string hash;  ///< content_hash() of the file when the benchmark started
 };
 
 struct Config {
   std::vector<SceneRef> scenes;
   std::vector<std::string> planners;
   int runs = 10;
-  double time_limit = 30.0;  // seconds per run
-  std::uint64_t seed = 1;    // the base seed
-  bool rules = true;         // plan with the knowledge module's rules
-  // What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
+  double time_limit = 30.0;  ///< seconds per run
+  std::uint64_t seed = 1;    ///< the base seed
+  bool rules = true;         ///< plan with the knowledge module's rules
+  /// What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
   std::map<std::string, std::string> planner_settings;
   int workers = 2;
-  int shard_index = 1, shard_count = 1;  // --shard K/N
+  int shard_index = 1, shard_count = 1;  ///< --shard K/N
   std::string out_dir = "results";
-  std::string version;  // physplan's version
-  // Limits of each run's process (runner.hpp): its address space (0: none), and how far past
-  // its time limit it may run before the runner kills it.
+  std::string version;  ///< physplan's version
+  /// Limits of each run's process (runner.hpp): its address space (0: none), and how far past
+  /// its time limit it may run before the runner kills it.
   std::int64_t memory_limit_mb = 0;
-  double kill_margin = 10.0;  // seconds; killed after 2 x time_limit + kill_margin
+  double kill_margin = 10.0;  ///< seconds; killed after 2 x time_limit + kill_margin
 };
 
-// The most runs per scene and planner (--runs), and the most parallel runs (--workers).
+/// The most runs per scene and planner (--runs), and the most parallel runs (--workers).
 inline constexpr int kMaxRuns = 10000;
 inline constexpr int kMaxWorkers = 256;
-// The longest --time-limit accepted, in seconds (about 11.6 days).
+/// The longest --time-limit accepted, in seconds (about 11.6 days).
 inline constexpr double kMaxTimeLimit = 1e6;
 
-// The status of a run whose process ended without a record (a signal, an uncaught exception,
-// out of memory), and of one the runner killed for overrunning its time limit by far.
+/// The status of a run whose process ended without a record (a signal, an uncaught exception,
+/// out of memory), and of one the runner killed for overrunning its time limit by far.
 inline constexpr const char* kCrashed = "crashed";
 inline constexpr const char* kKilled = "killed";
 
 struct RunRecord {
-  // Identity.
+  /// Identity.
   std::string scene, planner;
   int run = 0;
   std::uint64_t seed = 0;
-  // Outcome of planning.
-  std::string status;  // physplan::to_string(Status): exact, approximate, none, ...
-  double time = 0.0;   // planning time [s]
+  /// Outcome of planning.
+  std::string status;  ///< physplan::to_string(Status): exact, approximate, none, ...
+  double time = 0.0;   ///< planning time [s]
   double goal_distance = 0.0;
   std::int64_t iterations = 0, propagations = 0, valid_steps = 0, invalid_steps = 0;
   std::int64_t tree_size = 0;
   double propagate_seconds = 0.0, other_seconds = 0.0;
-  // The check: the controls replayed from the start (chained), under the paper's rules.
-  bool replay_reaches_goal = false;  // under the validator the planner used
-  bool rules_respected = false;      // no paper rule broken along the replay
-  std::string broken_rule;           // the first rule broken, if any
-  double replay_error = 0.0;         // max |replayed - stored| state difference
-  bool success = false;              // exact, reaches the goal, every rule respected
-  // Metrics on the re-simulated trajectory (present when the path is non-empty).
+  /// The check: the controls replayed from the start (chained), under the paper's rules.
+  bool replay_reaches_goal = false;  ///< under the validator the planner used
+  bool rules_respected = false;      ///< no paper rule broken along the replay
+  std::string broken_rule;           ///< the first rule broken, if any
+  double replay_error = 0.0;         ///< max |replayed - stored| state difference
+  bool success = false;              ///< exact, reaches the goal, every rule respected
+  /// Metrics on the re-simulated trajectory (present when the path is non-empty).
   std::optional<double> action, power, smoothness, duration, path_length;
   int segments = 0;
-  // Explanations: steps rejected per rule, and physics' own stops, while planning.
+  /// Explanations: steps rejected per rule, and physics' own stops, while planning.
   std::map<std::string, std::int64_t> rule_rejections;
   std::map<std::string, std::int64_t> physics_stops;
   std::int64_t steps_checked = 0;
-  // The solution, so that pictures and animations can re-simulate it.
-  std::vector<double> controls;  // segments * 2 (fx, fy)
-  std::vector<int> steps;        // segments
-  double wall_seconds = 0.0;     // the whole run: planning, replay, metrics
-  // Only for a run that did not finish (status kCrashed or kKilled): why ("SIGABRT (Aborted)",
-  // "out of memory: ..."), and the last lines its process wrote to stderr.
+  /// The solution, so that pictures and animations can re-simulate it.
+  std::vector<double> controls;  ///< segments * 2 (fx, fy)
+  std::vector<int> steps;        ///< segments
+  double wall_seconds = 0.0;     ///< the whole run: planning, replay, metrics
+  /// Only for a run that did not finish (status kCrashed or kKilled): why ("SIGABRT (Aborted)",
+  /// "out of memory: ..."), and the last lines its process wrote to stderr.
   std::string failure, failure_output;
   bool finished() const { return failure.empty(); }
 };
 
 nlohmann::json to_json(const Config& c);
-// Reads a config.json; a missing or mistyped field is an error naming `file` and the field.
+/// Reads a config.json; a missing or mistyped field is an error naming `file` and the field.
 Config config_from_json(const nlohmann::json& j, const std::string& file);
-// Reads and parses `file` (config.json) the same way; a missing file is an error naming it.
+/// Reads and parses `file` (config.json) the same way; a missing file is an error naming it.
 Config read_config(const std::string& file);
 nlohmann::json to_json(const RunRecord& r);
 RunRecord record_from_json(const nlohmann::json& j);
 
-// The fields of a record that time the run: they differ from machine to machine and from one
-// run to the next. Every other field is the same for the same seed, however the runs are split
-// across processes, shards and resumed sessions.
+/// The fields of a record that time the run: they differ from machine to machine and from one
+/// run to the next. Every other field is the same for the same seed, however the runs are split
+/// across processes, shards and resumed sessions.
 inline const std::vector<std::string> kTimingFields{"time", "propagate_seconds", "other_seconds",
                                                     "wall_seconds"};
-// The record as JSON without its timing fields.
+/// The record as JSON without its timing fields.
 nlohmann::json without_timing(const RunRecord& r);
-// Two records that agree on every non-timing field.
+/// Two records that agree on every non-timing field.
 bool same_outcome(const RunRecord& a, const RunRecord& b);
 
-// A run's key, for resume and merge: "scene/planner/run".
+/// A run's key, for resume and merge: "scene/planner/run".
 std::string run_key(const std::string& scene, const std::string& planner, int run);
 inline std::string run_key(const RunRecord& r) { return run_key(r.scene, r.planner, r.run); }
 
-// FNV-1a (64 bits) of some bytes, and a file's content hash: that of its bytes, in hex.
+/// FNV-1a (64 bits) of some bytes, and a file's content hash: that of its bytes, in hex.
 std::uint64_t fnv1a64(std::string_view bytes);
-std::string content_hash(const std::string& file);  // throws std::invalid_argument naming it
+std::string content_hash(const std::string& file);  ///< throws std::invalid_argument naming it
 
-// The seed of one run: a hash of the base seed and the run's identity (SplitMix64 over FNV-1a).
+/// The seed of one run: a hash of the base seed and the run's identity (SplitMix64 over FNV-1a).
 std::uint64_t run_seed(std::uint64_t base, const std::string& scene, const std::string& planner,
                        int run);
 
-// Reads results.jsonl; a malformed line is an error naming the file and line. A truncated last
-// line (a run being written when the process died) is skipped with a warning on stderr.
+/// Reads results.jsonl; a malformed line is an error naming the file and line. A truncated last
+/// line (a run being written when the process died) is skipped with a warning on stderr.
 std::vector<RunRecord> read_records(const std::string& path);
 
 }  // namespace physplan::bench

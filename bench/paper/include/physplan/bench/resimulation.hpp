@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A solution re-simulated: its controls replayed from a start state in a push world built from
-// the scene, every propagation step recorded. The pictures and animations draw this, so what
-// they show is what the physics does at every step, not straight lines between tree nodes.
+/// @file
+/// A solution re-simulated: its controls replayed from a start state in a push world built from
+/// the scene, every propagation step recorded. The pictures and animations draw this, so what
+/// they show is what the physics does at every step, not straight lines between tree nodes.
 #pragma once
 
 #include <vector>
@@ -11,16 +12,16 @@
 
 namespace physplan::bench {
 
-// Every propagation step's full state (13 numbers per movable body, the robot first; see
-// physics/world.hpp).
+/// Every propagation step's full state (13 numbers per movable body, the robot first; see
+/// physics/world.hpp).
 struct Replay {
-  Real dt = 0.0;  // one propagation step [s]
+  Real dt = 0.0;  ///< one propagation step [s]
   int state_dimension = 0;
-  std::vector<Real> states;      // (steps() + 1) * state_dimension, the start first
-  std::vector<int> segment_end;  // the step index at which each replayed segment ends
-  int steps_requested = 0;       // the sum of the segments' steps
-  bool complete = true;          // every step was valid (physics' own checks; no rules)
-  std::vector<int> body_offset;  // per scene body: where its 13 numbers start, -1 if fixed
+  std::vector<Real> states;      ///< (steps() + 1) * state_dimension, the start first
+  std::vector<int> segment_end;  ///< the step index at which each replayed segment ends
+  int steps_requested = 0;       ///< the sum of the segments' steps
+  bool complete = true;          ///< every step was valid (physics' own checks; no rules)
+  std::vector<int> body_offset;  ///< per scene body: where its 13 numbers start, -1 if fixed
 
   int steps() const {
     return state_dimension == 0 ? 0 : static_cast<int>(states.size()) / state_dimension - 1;
@@ -32,10 +33,10 @@ struct Replay {
   }
 };
 
-// Replays `controls` (fx, fy per segment) for `steps` propagation steps each, chained, from
-// `start` (empty: the scene's start). Stops at the first invalid step (then complete = false).
-// Throws std::invalid_argument if controls.size() != 2 * steps.size() or the start has the wrong
-// dimension.
+/// Replays `controls` (fx, fy per segment) for `steps` propagation steps each, chained, from
+/// `start` (empty: the scene's start). Stops at the first invalid step (then complete = false).
+/// Throws std::invalid_argument if controls.size() != 2 * steps.size() or the start has the wrong
+/// dimension.
 Replay replay(const physics::Scene& scene, const std::vector<Real>& controls,
               const std::vector<int>& steps, const std::vector<Real>& start = {});
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The figures drawn from every run rather than from the summary's means (figures.hpp lists all
-// figures): the distribution of planning time, and success against time.
+/// @file
+/// The figures drawn from every run rather than from the summary's means (figures.hpp lists all
+/// figures): the distribution of planning time, and success against time.
 #pragma once
 
 #include <string>
@@ -12,21 +13,21 @@
 
 namespace physplan::bench {
 
-// The layout every figure shares: 800 x 420 px, the plot left, the legend right of it.
+/// The layout every figure shares: 800 x 420 px, the plot left, the legend right of it.
 inline constexpr double kFigureWidth = 800.0, kFigureHeight = 420.0;
-inline constexpr Area kFigurePlot{80.0, 56.0, 630.0, 370.0};  // left, bottom, right, top
+inline constexpr Area kFigurePlot{80.0, 56.0, 630.0, 370.0};  ///< left, bottom, right, top
 inline constexpr double kLegendX = 648.0;
-// Whether the time limit belongs on a time axis: a run failed (it counts as the limit), or
-// `slowest` came within a decade of it.
+/// Whether the time limit belongs on a time axis: a run failed (it counts as the limit), or
+/// `slowest` came within a decade of it.
 bool limit_matters(const std::vector<RunRecord>& records, double slowest, double time_limit);
-// The planners in the legend, in their colours and names.
+/// The planners in the legend, in their colours and names.
 std::vector<LegendEntry> planner_legend(const std::vector<std::string>& planners);
 
-// figure_time_distribution.svg: per scene and planner, a box over every run's time (capped at
-// the limit; failures hollow), log axis.
+/// figure_time_distribution.svg: per scene and planner, a box over every run's time (capped at
+/// the limit; failures hollow), log axis.
 void time_distribution_figure(const std::string& file, const BenchmarkSummary& summary,
                               const std::vector<RunRecord>& records);
-// figure_success_over_time.svg: per scene and overall, the share of runs solved by time t.
+/// figure_success_over_time.svg: per scene and overall, the share of runs solved by time t.
 void success_over_time_figure(const std::string& file, const BenchmarkSummary& summary,
                               const std::vector<RunRecord>& records);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The scenes of a report, read back from their files: the pictures, the animations, the units
-// and the page's descriptions need them; a file that cannot be read costs only those.
+/// @file
+/// The scenes of a report, read back from their files: the pictures, the animations, the units
+/// and the page's descriptions need them; a file that cannot be read costs only those.
 #pragma once
 
 #include <optional>
@@ -14,16 +15,16 @@ namespace physplan::bench {
 
 struct SceneInfo {
   std::string name, file;
-  std::optional<physics::Scene> scene;  // empty if its file could not be read
-  std::string error;                    // why, if it could not
+  std::optional<physics::Scene> scene;  ///< empty if its file could not be read
+  std::string error;                    ///< why, if it could not
 };
 
-// The scenes named in `names` (the summary's order), with their files from the configuration;
-// a file whose content hash is no longer the configuration's is not read (its error says so).
+/// The scenes named in `names` (the summary's order), with their files from the configuration;
+/// a file whose content hash is no longer the configuration's is not read (its error says so).
 std::vector<SceneInfo> load_scene_infos(const Config& config,
                                         const std::vector<std::string>& names);
 const SceneInfo* find_scene(const std::vector<SceneInfo>& scenes, const std::string& name);
-// The scenes' length unit if they agree ("mm"), "L" otherwise.
+/// The scenes' length unit if they agree ("mm"), "L" otherwise.
 std::string common_length_unit(const std::vector<SceneInfo>& scenes);
 
 }  // namespace physplan::bench

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The numbers of a benchmark's report, from its run records: per scene x planner (and per
-// planner over every scene) the success rate and the statistics of every metric. Every output
-// of the report (summary.md, the page, the figures) reads them from here.
-//
-// What "success" means: the planner reported an exact solution and its controls, replayed from
-// the start, reach the goal with every rule respected (RunRecord::success). Metrics are taken
-// over successful runs; "time, all runs" over every run, a failed run counted at the time limit
-// (each run's time capped at the limit), which is what the paper's Fig. 4 averages.
+/// @file
+/// The numbers of a benchmark's report, from its run records: per scene x planner (and per
+/// planner over every scene) the success rate and the statistics of every metric. Every output
+/// of the report (summary.md, the page, the figures) reads them from here.
+///
+/// What "success" means: the planner reported an exact solution and its controls, replayed from
+/// the start, reach the goal with every rule respected (RunRecord::success). Metrics are taken
+/// over successful runs; "time, all runs" over every run, a failed run counted at the time limit
+/// (each run's time capped at the limit), which is what the paper's Fig. 4 averages.
 #pragma once
 
 #include <cstdint>
@@ -24,55 +25,55 @@ enum class Metric { kTimeAll, kTime, kAction, kPower, kSmoothness, kDuration, kP
 
 struct MetricInfo {
   Metric metric;
-  std::string key;         // "time_all", "time", "action", ... (file and column names)
-  std::string title;       // "time, all runs", "planning time", "action", ...
-  std::string unit;        // "L" stands for the scenes' length unit, e.g. "N s L"
-  std::string comparison;  // how "lower" reads: "is faster than", "needs less action than"
+  std::string key;         ///< "time_all", "time", "action", ... (file and column names)
+  std::string title;       ///< "time, all runs", "planning time", "action", ...
+  std::string unit;        ///< "L" stands for the scenes' length unit, e.g. "N s L"
+  std::string comparison;  ///< how "lower" reads: "is faster than", "needs less action than"
 };
-// Every metric of the tables, in table order. Lower is better for each.
+/// Every metric of the tables, in table order. Lower is better for each.
 const std::vector<MetricInfo>& metric_infos();
 const MetricInfo& metric_info(Metric metric);
-// The metric's value in a run (time_all is capped at `time_limit`); empty when not recorded.
+/// The metric's value in a run (time_all is capped at `time_limit`); empty when not recorded.
 std::optional<double> metric_value(const RunRecord& run, Metric metric, double time_limit);
 
-inline const std::string kOverall = "overall";  // the scene name of the pooled cells
+inline const std::string kOverall = "overall";  ///< the scene name of the pooled cells
 
-// The runs of one cell: the records of `planner` on `scene` (every scene for kOverall).
+/// The runs of one cell: the records of `planner` on `scene` (every scene for kOverall).
 std::vector<const RunRecord*> runs_of(const std::vector<RunRecord>& records,
                                       const std::string& scene, const std::string& planner);
-// A metric's values over those runs: every run for time_all, the successful ones otherwise.
+/// A metric's values over those runs: every run for time_all, the successful ones otherwise.
 std::vector<double> values_of(const std::vector<const RunRecord*>& runs, Metric metric,
                               double time_limit);
 
-// The names of a counter (RunRecord::rule_rejections or physics_stops) any record has, sorted;
-// and one record's count of a name as text ("0" when it has none).
+/// The names of a counter (RunRecord::rule_rejections or physics_stops) any record has, sorted;
+/// and one record's count of a name as text ("0" when it has none).
 std::vector<std::string> counter_names(const std::vector<RunRecord>& records,
                                        std::map<std::string, std::int64_t> RunRecord::*counter);
 std::string counter_text(const std::map<std::string, std::int64_t>& counter,
                          const std::string& name);
 
-// One scene x planner (or one planner over every scene: scene == kOverall).
+/// One scene x planner (or one planner over every scene: scene == kOverall).
 struct CellSummary {
   std::string scene, planner;
   int runs = 0, successes = 0, exact = 0, approximate = 0;
-  metrics::Rate success;                        // successes / runs, Wilson 95 % CI
-  std::map<Metric, metrics::Statistics> stats;  // time_all over all runs, others successful
-  std::optional<double> outside_propagation;    // share of planning time not propagating
-  std::int64_t steps_checked = 0;               // steps the rules checked
-  std::map<std::string, std::int64_t> rule_rejections, physics_stops;  // summed over runs
-  int first_success = -1;  // lowest run index that succeeded, or -1
+  metrics::Rate success;                        ///< successes / runs, Wilson 95 % CI
+  std::map<Metric, metrics::Statistics> stats;  ///< time_all over all runs, others successful
+  std::optional<double> outside_propagation;    ///< share of planning time not propagating
+  std::int64_t steps_checked = 0;               ///< steps the rules checked
+  std::map<std::string, std::int64_t> rule_rejections, physics_stops;  ///< summed over runs
+  int first_success = -1;  ///< lowest run index that succeeded, or -1
 };
 
 struct BenchmarkSummary {
-  std::vector<std::string> scenes;    // those with records: the config's order, then others
-  std::vector<std::string> planners;  // likewise
-  std::vector<CellSummary> cells;     // every scene x planner with runs, then the overall ones
+  std::vector<std::string> scenes;    ///< those with records: the config's order, then others
+  std::vector<std::string> planners;  ///< likewise
+  std::vector<CellSummary> cells;     ///< every scene x planner with runs, then the overall ones
   double time_limit = 0.0;
-  // The cell, or null if it has no runs.
+  /// The cell, or null if it has no runs.
   const CellSummary* find(const std::string& scene, const std::string& planner) const;
 };
 
-// Statistics of the records, grouped (Config gives the orders and the time limit).
+/// Statistics of the records, grouped (Config gives the orders and the time limit).
 BenchmarkSummary summarize(const Config& config, const std::vector<RunRecord>& records);
 
 }  // namespace physplan::bench

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// summary.md: per scene and overall, the outcome table, the metrics over successful runs, the
-// rule rejections and the pairwise tests; then the animations written. The same text goes to
-// the terminal.
+/// @file
+/// summary.md: per scene and overall, the outcome table, the metrics over successful runs, the
+/// rule rejections and the pairwise tests; then the animations written. The same text goes to
+/// the terminal.
 #pragma once
 
 #include <string>
@@ -13,8 +14,8 @@
 
 namespace physplan::bench {
 
-// `animation_lines`: one line per scene x planner saying which animation was written, or why
-// none was.
+/// `animation_lines`: one line per scene x planner saying which animation was written, or why
+/// none was.
 std::string summary_markdown(const Config& config, const BenchmarkSummary& summary,
                              const std::vector<RunRecord>& records,
                              const std::vector<SceneInfo>& scenes, const std::string& length_unit,

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The report's tables, as data: summary.md writes them as Markdown, index.html as HTML.
-//   outcome      per planner: runs, success with its Wilson CI, exact / approximate counts,
-//                time over all runs (mean, median, CIs), the share of time outside propagation;
-//   metrics      per metric and planner over successful runs: n, mean, median, CIs;
-//   rules        per planner, one line: the steps each rule rejected, physics' own stops;
-//   pairwise     per pair of planners: Fisher's exact test on success, Mann-Whitney U on every
-//                metric, Bonferroni over the scene's tests, a one-line reading of each p < 0.05.
+/// @file
+/// The report's tables, as data: summary.md writes them as Markdown, index.html as HTML.
+///   outcome      per planner: runs, success with its Wilson CI, exact / approximate counts,
+///                time over all runs (mean, median, CIs), the share of time outside propagation;
+///   metrics      per metric and planner over successful runs: n, mean, median, CIs;
+///   rules        per planner, one line: the steps each rule rejected, physics' own stops;
+///   pairwise     per pair of planners: Fisher's exact test on success, Mann-Whitney U on every
+///                metric, Bonferroni over the scene's tests, a one-line reading of each p < 0.05.
 #pragma once
 
 #include <string>
@@ -17,20 +18,20 @@
 namespace physplan::bench {
 
 Table outcome_table(const BenchmarkSummary& summary, const std::string& scene);
-// `length_unit` replaces "L" in the units ("mm").
+/// `length_unit` replaces "L" in the units ("mm").
 Table metrics_table(const BenchmarkSummary& summary, const std::string& scene,
                     const std::string& length_unit);
 std::vector<std::string> rules_lines(const BenchmarkSummary& summary, const std::string& scene);
 
 struct PairwiseTests {
-  int tests = 0;                      // tests done (both samples non-empty)
-  double threshold = 0.05;            // Bonferroni's: 0.05 / tests
-  Table table;                        // empty rows: fewer than two planners ran
-  std::vector<std::string> readings;  // "KPIECE is faster than RRT on paper_a (...)."
+  int tests = 0;                      ///< tests done (both samples non-empty)
+  double threshold = 0.05;            ///< Bonferroni's: 0.05 / tests
+  Table table;                        ///< empty rows: fewer than two planners ran
+  std::vector<std::string> readings;  ///< "KPIECE is faster than RRT on paper_a (...)."
 };
 PairwiseTests pairwise_tests(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
                              const std::string& scene, const std::string& length_unit);
-// What the pairwise table's marks and columns mean, for a caption.
+/// What the pairwise table's marks and columns mean, for a caption.
 std::string pairwise_caption(const PairwiseTests& tests);
 
 }  // namespace physplan::bench
