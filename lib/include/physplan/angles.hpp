@@ -8,6 +8,7 @@
 
 namespace physplan {
 
+/// Degrees times this are radians.
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// The same angle in [-pi, pi] (for comparing two yaws, or measuring how far a body turned).

@@ -10,13 +10,19 @@
 
 namespace physplan {
 
+/// A box of controls: per-axis bounds [low(i), high(i)].
 class ControlSpace {
  public:
+  /// One bound per axis, at least one axis, low[i] < high[i] (std::invalid_argument otherwise).
   ControlSpace(std::vector<Real> low, std::vector<Real> high);
 
+  /// Axes, and the bounds of axis i.
+  ///@{
   int dimension() const { return static_cast<int>(low_.size()); }
   Real low(int i) const { return low_[i]; }
   Real high(int i) const { return high_[i]; }
+  ///@}
+  /// Whether every axis of `u` lies within its bounds.
   bool within_bounds(ControlView u) const;
   /// Uniform sample in the box: this is the random control u of every kinodynamic planner.
   void sample_uniform(Rng& rng, MutableControlView u) const {

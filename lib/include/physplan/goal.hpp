@@ -11,11 +11,14 @@
 
 namespace physplan {
 
+/// A goal region of the state space. Planners only ask it for distance() and is_satisfied();
+/// those with a goal bias also for a sample.
 class Goal {
  public:
   virtual ~Goal() = default;
   /// Distance from x to the goal region: 0 inside it.
   virtual Real distance(StateView x) const = 0;
+  /// Whether x lies in the goal region (distance 0, unless a goal says otherwise).
   virtual bool is_satisfied(StateView x) const { return distance(x) <= 0.0; }
   /// Whether sample_metric() is available.
   virtual bool can_sample() const { return false; }
@@ -37,8 +40,11 @@ class BallGoal final : public Goal {
   bool can_sample() const override { return true; }
   void sample_metric(Rng& rng, MutableStateView key) const override;
 
+  /// The goal point and the ball's radius.
+  ///@{
   const std::vector<Real>& center() const { return center_; }
   Real radius() const { return radius_; }
+  ///@}
 
  private:
   std::vector<int> coords_;

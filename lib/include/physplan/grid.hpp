@@ -20,28 +20,38 @@
 
 namespace physplan {
 
+/// The most projected axes a grid takes (a CellCoord has this many).
 inline constexpr int kMaxGridDimension = 4;
 using CellCoord = std::array<std::int32_t, kMaxGridDimension>;  ///< unused axes are 0
 
+/// Cells of a fixed size over a projection, named by a dense Index in the order they were added.
 class Grid {
  public:
   /// One cell size per projected axis (1 to kMaxGridDimension axes, each > 0).
   explicit Grid(std::vector<Real> cell_sizes);
 
+  /// Axes, and the cell size along each (in projected units).
+  ///@{
   int dimension() const { return static_cast<int>(cell_sizes_.size()); }
   Real cell_size(int axis) const { return cell_sizes_[axis]; }
+  ///@}
   /// The cell a projected point falls in.
   CellCoord locate(StateView projected) const;
   /// The index of an occupied cell, or kNoIndex.
   Index find(const CellCoord& coord) const;
   /// The index of the cell, creating it (and updating its neighbours' counts) if needed.
   Index add(const CellCoord& coord);
+  /// Forgets every cell; the cell sizes stay.
   void clear();
 
+  /// Occupied cells, and the coordinates of one.
+  ///@{
   Index size() const { return static_cast<Index>(coords_.size()); }
   const CellCoord& coord(Index cell) const { return coords_[cell]; }
+  ///@}
   /// How many of the 2k axis-neighbours are occupied.
   int neighbour_count(Index cell) const { return neighbours_[cell]; }
+  /// Whether all 2k axis-neighbours of the cell are occupied.
   bool is_interior(Index cell) const { return neighbours_[cell] == 2 * dimension(); }
   /// The occupied axis-neighbours of a cell (at most 2k), appended to `out`.
   void neighbours(Index cell, std::vector<Index>& out) const;

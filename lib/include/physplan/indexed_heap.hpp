@@ -14,32 +14,42 @@
 
 namespace physplan {
 
+/// A binary heap of item indices ordered by the owner's keys, with update and removal in place.
 class IndexedHeap {
  public:
+  /// Whether top() is the item with the smallest key or the largest.
   enum class Order { kSmallestFirst, kLargestFirst };
   /// `keys[item]` is item's key; the vector must outlive the heap (it may grow).
   IndexedHeap(const std::vector<Real>& keys, Order order) : keys_(keys), order_(order) {}
   IndexedHeap(const IndexedHeap&) = delete;
   IndexedHeap& operator=(const IndexedHeap&) = delete;
 
+  /// Whether the heap is empty, how many items it holds, and the top item (not empty).
+  ///@{
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
   Index top() const { return heap_.front(); }
+  ///@}
+  /// Whether `item` is in the heap.
   bool contains(Index item) const {
     return static_cast<std::size_t>(item) < position_.size() && position_[item] != kNoIndex;
   }
 
+  /// Adds an item not in the heap, ranked by its key.
   void push(Index item) {  // an item not in the heap
     if (static_cast<std::size_t>(item) >= position_.size())
       position_.resize(static_cast<std::size_t>(item) + 1, kNoIndex);
     heap_.push_back(item);
     sift_up(heap_.size() - 1);
   }
+  /// Re-ranks an item in the heap after its key changed.
   void update(Index item) {  // its key changed
     sift_up(static_cast<std::size_t>(position_[item]));
     sift_down(static_cast<std::size_t>(position_[item]));
   }
+  /// push() or update(), whichever applies.
   void push_or_update(Index item) { contains(item) ? update(item) : push(item); }
+  /// Removes an item in the heap.
   void remove(Index item) {
     const auto at = static_cast<std::size_t>(position_[item]);
     const Index last = heap_.back();
@@ -54,6 +64,7 @@ class IndexedHeap {
     for (const Index item : heap_) position_[item] = kNoIndex;
     heap_.clear();
   }
+  /// Makes room for `items` items without allocating again.
   void reserve(std::size_t items) {
     heap_.reserve(items);
     if (position_.size() < items) position_.resize(items, kNoIndex);

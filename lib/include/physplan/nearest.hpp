@@ -19,21 +19,29 @@
 
 namespace physplan {
 
+/// Nearest-neighbour search over keys of one dimension, each stored under an id.
 class NearestNeighbors {
  public:
   virtual ~NearestNeighbors() = default;
+  /// The structure's name ("linear", "kdtree"), for benchmarks and messages.
   virtual std::string_view name() const = 0;
   /// Adds `key` (dimension() values, copied) under the caller's id.
   virtual void add(StateView key, Index id) = 0;
   /// The id of a key nearest to `query` (ties: the smallest id), kNoIndex when empty.
   virtual Index nearest(StateView query) const = 0;
+  /// Forgets every key; the dimension stays.
   virtual void clear() = 0;
+  /// Keys stored, and their dimension.
+  ///@{
   virtual Index size() const = 0;
   virtual int dimension() const = 0;
+  ///@}
 };
 
+/// The reference structure: every query scans every key.
 class LinearNearest final : public NearestNeighbors {
  public:
+  /// Keys of `dimension` values.
   explicit LinearNearest(int dimension) : dim_(dimension) {}
   std::string_view name() const override { return "linear"; }
   void add(StateView key, Index id) override;
@@ -77,6 +85,7 @@ class LinearNearest final : public NearestNeighbors {
 /// boxes per bucket), up to twice that reserved.
 class KdTreeNearest final : public NearestNeighbors {
  public:
+  /// Keys of `dimension` values.
   explicit KdTreeNearest(int dimension);
   std::string_view name() const override { return "kdtree"; }
   void add(StateView key, Index id) override;
@@ -140,14 +149,16 @@ class KdTreeNearest final : public NearestNeighbors {
   std::vector<Real> bucket_keys_;  ///< kLeafSize keys a bucket
   std::vector<Index> bucket_ids_;  ///< kLeafSize ids a bucket
   std::vector<Index> free_nodes_, free_buckets_;
-  /// Scratch space, kept between insertions so that adding does not allocate.
+  // Scratch space, kept between insertions so that adding does not allocate.
   std::vector<Index> path_;  ///< root to leaf of the current insertion
   std::vector<Real> scratch_keys_;
   std::vector<Index> scratch_ids_;
   std::vector<Index> order_;
 };
 
+/// Which structure make_nearest() builds.
 enum class NearestKind { kLinear, kKdTree };
+/// A nearest-neighbour structure of that kind for keys of `dimension` values.
 std::unique_ptr<NearestNeighbors> make_nearest(NearestKind kind, int dimension);
 
 }  // namespace physplan

@@ -17,19 +17,27 @@
 
 namespace physplan {
 
+/// What a planner is given: pointers to the parts a system owns, the start, and how long one
+/// control may last.
 struct Problem {
+  /// The parts; all must be set (validate()).
+  ///@{
   const StateSpace* state_space = nullptr;
   const ControlSpace* control_space = nullptr;
   Propagator* propagator = nullptr;
   const Goal* goal = nullptr;
+  ///@}
   /// The projection used by coverage-based planners (EST, KPIECE) and, over its first two axes,
   /// SyCLoP's workspace decomposition (the robot's x, y). Null: the state space's metric.
   const Projection* projection = nullptr;
+  /// The start state (state_space->dimension() values).
   std::vector<Real> start;
-  int min_control_steps = 1;  ///< a control lasts min..max propagation steps
-  int max_control_steps = 10;
+  int min_control_steps = 1;   ///< a control lasts min..max propagation steps
+  int max_control_steps = 10;  ///< >= min_control_steps
 
+  /// Seconds of one propagation step (the propagator's).
   Real step_size() const { return propagator->step_size(); }
+  /// The projection for coverage grids: `projection`, or the state space's metric if null.
   const Projection& coverage_projection() const {
     return projection != nullptr ? *projection : state_space->metric();
   }

@@ -11,21 +11,26 @@
 
 namespace physplan {
 
+/// A map from states to R^k, with the box its image lies in.
 class Projection {
  public:
   virtual ~Projection() = default;
+  /// k, the number of projected axes.
   virtual int dimension() const = 0;
   /// Writes the projection of `x` into `out` (out.size() == dimension()).
   virtual void project(StateView x, MutableStateView out) const = 0;
   /// The box the projection of any in-bounds state lies in (for grids and sampling).
+  ///@{
   virtual Real low(int axis) const = 0;
   virtual Real high(int axis) const = 0;
+  ///@}
 };
 
 /// The most common projection: a few coordinates of the state, each times a weight.
 /// Example: the robot's (x, y) in a push world is CoordinateProjection({0, 1}, {1, 1}, ...).
 class CoordinateProjection final : public Projection {
  public:
+  /// An empty projection (no axis), to be assigned.
   CoordinateProjection() = default;
   /// coords[i] is the state coordinate of axis i, weights[i] its scale, [low[i], high[i]] the
   /// coordinate's bounds before scaling.
@@ -39,8 +44,11 @@ class CoordinateProjection final : public Projection {
   Real low(int axis) const override { return low_[axis]; }
   Real high(int axis) const override { return high_[axis]; }
 
+  /// The state coordinate and the weight of each axis.
+  ///@{
   const std::vector<int>& coords() const { return coords_; }
   Real weight(int axis) const { return weights_[axis]; }
+  ///@}
 
  private:
   std::vector<int> coords_;

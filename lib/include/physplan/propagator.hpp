@@ -21,8 +21,10 @@ namespace physplan {
 /// clock; the planner makes one per solve().
 class Deadline {
  public:
+  /// The monotonic clock the deadline is read on.
   using Clock = std::chrono::steady_clock;
   Deadline() = default;  ///< never
+  /// Passes at `at`.
   explicit Deadline(Clock::time_point at) : at_(at), set_(true) {}
 
   /// Whether the deadline has passed (one clock read). Once it has said yes it keeps saying so
@@ -32,6 +34,7 @@ class Deadline {
     if (set_ && !cut_ && Clock::now() >= at_) cut_ = true;
     return cut_;
   }
+  /// Whether stop_now() has said yes: the propagation was cut short by the deadline.
   bool cut() const { return cut_; }
 
  private:
@@ -40,6 +43,8 @@ class Deadline {
   mutable bool cut_ = false;  ///< what stop_now() found: part of the answer, not of the moment
 };
 
+/// The system's dynamics and validity, one control at a time. Planners only call
+/// propagate_while_valid(), through Planner::propagate().
 class Propagator {
  public:
   virtual ~Propagator() = default;

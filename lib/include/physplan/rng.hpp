@@ -12,10 +12,14 @@
 
 namespace physplan {
 
+/// A 64-bit Mersenne Twister (std::mt19937_64, whose sequence the standard fixes) with draws of
+/// its own instead of std's distributions, whose results differ between standard libraries.
 class Rng {
  public:
+  /// Seeds the engine (seed 1 by default).
   explicit Rng(std::uint64_t seed = 1) : engine_(seed) {}
 
+  /// Starts the sequence again from `seed`.
   void reseed(std::uint64_t seed) { engine_.seed(seed); }
 
   /// Uniform in [0, 1), from the top 53 bits of one 64-bit draw (the same on every compiler,

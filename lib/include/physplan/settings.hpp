@@ -34,7 +34,9 @@ std::string bound(T v) {
 }
 }  // namespace settings_detail
 
-/// [low, high], or (low, high] when `open_below`. `note` follows the range, e.g. " (0: never)".
+/// Throws std::invalid_argument unless value lies in [low, high], or (low, high] when
+/// `open_below`; the message names `field` and the range, and `note` follows the range,
+/// e.g. " (0: never)".
 template <class T>
 void check_range(std::string_view field, T value, T low, T high, bool open_below = false,
                  std::string_view note = {}) {
@@ -45,6 +47,7 @@ void check_range(std::string_view field, T value, T low, T high, bool open_below
                               "]" + std::string(note));
 }
 
+/// Throws std::invalid_argument unless value >= low, naming `field` and the bound.
 template <class T>
 void check_at_least(std::string_view field, T value, T low) {
   if (value >= low) return;

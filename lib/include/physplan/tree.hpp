@@ -12,6 +12,8 @@
 
 namespace physplan {
 
+/// A planner's tree: nodes appended in order, each with its state, the control and steps that
+/// reached it, and its parent.
 class Tree {
  public:
   /// Room for this many nodes is reserved at construction. It is only address space (pages are
@@ -19,16 +21,27 @@ class Tree {
   /// each copy, of vector doubling below this size.
   static constexpr Index kInitialCapacity = 1 << 15;
 
+  /// Nodes of states and controls of these dimensions; reserves kInitialCapacity nodes.
   Tree(int state_dimension, int control_dimension);
 
+  /// Adds the root (node 0, no control); the tree must be empty. Returns its index.
   Index add_root(StateView x);
+  /// Adds a node reached from `parent` by control `u` over `steps` steps; returns its index.
   Index add(Index parent, StateView x, ControlView u, int steps);
+  /// Removes every node, keeping the memory.
   void clear();
+  /// Makes room for `nodes` nodes.
   void reserve(Index nodes);
 
+  /// Nodes, and the dimensions of a state and of a control.
+  ///@{
   Index size() const { return static_cast<Index>(parents_.size()); }
   int state_dimension() const { return state_dim_; }
   int control_dimension() const { return control_dim_; }
+  ///@}
+  /// Node i's state, the control and steps that reached it from its parent (zero for the root),
+  /// and its parent (kNoIndex for the root).
+  ///@{
   StateView state(Index i) const {
     return {states_.data() + static_cast<std::size_t>(i) * state_dim_,
             static_cast<std::size_t>(state_dim_)};
@@ -39,6 +52,8 @@ class Tree {
   }
   int steps(Index i) const { return steps_[i]; }
   Index parent(Index i) const { return parents_[i]; }
+  ///@}
+  /// Edges from the root to node i.
   Index depth(Index i) const;
 
   /// The control path from the root to node `i`.

@@ -13,14 +13,17 @@ namespace physplan {
 
 using Real = double;         ///< every state, control and time is a double
 using Index = std::int32_t;  ///< index of a node in a tree, a cell in a grid, ...
+/// "No node", "no cell": the index that names nothing.
 inline constexpr Index kNoIndex = -1;
 
 /// States and controls are stored contiguously by whoever holds many of them (a tree of 100k
 /// states is one std::vector<Real>), and passed around as views into that storage.
+///@{
 using StateView = std::span<const Real>;
 using MutableStateView = std::span<Real>;
 using ControlView = std::span<const Real>;
 using MutableControlView = std::span<Real>;
+///@}
 
 /// Throws std::invalid_argument(message) unless `condition` holds. The message should name the
 /// field and what was expected, e.g. "RrtSettings.goal_bias = 1.5: expected a value in [0, 1]".

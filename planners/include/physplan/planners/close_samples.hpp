@@ -14,22 +14,28 @@
 
 namespace physplan {
 
+/// The `capacity` tree nodes nearest the goal, nearest first, taken in turn by a goal bias.
 class CloseSamples {
  public:
   /// OMPL's value: how much farther than the mean a node taken goes back.
   static constexpr Real kInflation = 1.1;
 
+  /// Keeps at most `capacity` nodes.
   explicit CloseSamples(std::size_t capacity);
 
   /// Keeps `node` if it is among the `capacity` nearest the goal so far (ties: the earlier first).
   void consider(Index node, Real distance);
+  /// Whether none is kept, how many are, and the nearest (not empty).
+  ///@{
   bool empty() const { return nodes_.empty(); }
   std::size_t size() const { return nodes_.size(); }
   Index nearest() const { return nodes_.front(); }
+  ///@}
   /// Takes the nearest node and puts it back a little farther away; returns it.
   Index take_in_turn();
   /// Forgets the nearest node (a dead end for the goal bias).
   void drop_nearest();
+  /// Forgets every node.
   void clear();
 
  private:

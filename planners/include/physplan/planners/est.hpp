@@ -36,6 +36,7 @@
 
 namespace physplan {
 
+/// EST's settings, with their defaults.
 struct EstSettings {
   Real goal_bias = 0.05;         ///< probability of expanding a milestone near the goal, in [0, 1]
   int goal_control_samples = 4;  ///< controls tried in a goal-biased expansion, >= 1
@@ -54,21 +55,31 @@ struct EstCounters {
   std::int64_t goal_dead_ends = 0;      ///< goal candidates dropped: no control from them lasted
 };
 
+/// Kinodynamic EST; est.hpp gives the paper, the steps and the deviations.
 class Est final : public Planner {
  public:
+  /// Throws std::invalid_argument naming the field if `settings` are out of range.
   Est(const Problem& problem, const EstSettings& settings = {});
   std::string_view name() const override { return "est"; }
 
+  /// The settings, EST's own counters and the tree of milestones.
+  ///@{
   const EstSettings& settings() const { return settings_; }
   const EstCounters& est_counters() const { return est_counters_; }
   const Tree& tree() const { return tree_; }
+  ///@}
   const Tree* exploration_tree() const override { return &tree_; }
+  /// The density estimate of step 1 and its grid, for tests and pictures.
+  ///@{
   const EstDensity& density() const { return density_; }
   const Grid& grid() const { return density_.grid(); }
+  ///@}
   /// The density cell of milestone `node`, and what the density estimate holds for a cell.
+  ///@{
   Index cell_of(Index node) const { return density_.cell_of(node); }
   Index milestones_in(Index cell) const { return density_.milestones_in(cell); }
   Index neighbourhood_count(Index cell) const { return density_.neighbourhood_count(cell); }
+  ///@}
   /// The probability that one density selection draws `cell` (the sum over its milestones).
   Real cell_probability(Index cell) const { return density_.cell_probability(cell); }
   /// How many density selections drew `cell` so far.
@@ -92,7 +103,7 @@ class Est final : public Planner {
   CloseSamples goal_candidates_{kGoalCandidates};
   Index best_node_ = kNoIndex;  ///< the milestone nearest the goal so far
   Real best_distance_ = 0.0;
-  /// Scratch space, sized once: no allocation inside step() (except when the tree grows).
+  // Scratch space, sized once: no allocation inside step() (except when the tree grows).
   std::vector<Real> projected_;
   ControlTrials trials_;  ///< x_new and u of step 2
 };

@@ -23,11 +23,16 @@ namespace physplan {
 /// Non-negative weights with O(log n) update, prefix sum and weighted draw; weights are appended.
 class FenwickTree {
  public:
+  /// Removes every weight.
   void clear() { tree_.clear(), values_.clear(), total_ = 0.0; }
+  /// Appends a weight (the next index), and adds `delta` to weight i.
+  ///@{
   void append(Real value);
   void add(Index i, Real delta);
+  ///@}
   /// The index i whose cumulative range [prefix(i), prefix(i) + value(i)) holds `target`.
   Index find(Real target) const;
+  /// The sum of all weights.
   Real total() const { return total_; }
 
  private:
@@ -36,6 +41,7 @@ class FenwickTree {
   Real total_ = 0.0;
 };
 
+/// The milestones of each density cell and the weighted draw of step 1 of EST.
 class EstDensity {
  public:
   /// One cell size per projected axis (see Grid).
@@ -48,11 +54,15 @@ class EstDensity {
   /// Draws a milestone with probability proportional to 1 / neighbourhood(its cell): a cell by
   /// W(c), then a milestone uniformly in it (two draws from rng). At least one milestone needed.
   Index select(Rng& rng);
+  /// Forgets every milestone and cell.
   void clear();
 
+  /// The grid, a milestone's cell, and the milestones in a cell.
+  ///@{
   const Grid& grid() const { return grid_; }
   Index cell_of(Index milestone) const { return cell_of_[milestone]; }
   Index milestones_in(Index cell) const { return static_cast<Index>(members_[cell].size()); }
+  ///@}
   /// Milestones in the cell and in its axis-neighbours.
   Index neighbourhood_count(Index cell) const { return neighbourhood_[cell]; }
   /// The probability that one select() draws `cell` (the sum over its milestones).

@@ -37,6 +37,7 @@
 
 namespace physplan {
 
+/// KPIECE's settings, with their defaults.
 struct KpieceSettings {
   Real goal_bias = 0.05;         ///< probability of expanding a motion near the goal, in [0, 1]
   Real border_fraction = 0.8;    ///< least probability of selecting an exterior cell, in (0, 1]
@@ -64,24 +65,38 @@ struct KpieceCounters {
   std::int64_t discarded_motions = 0;    ///< valid motions dropped as only covering dense cells
 };
 
+/// KPIECE; kpiece.hpp gives the paper, the steps and the deviations.
 class Kpiece final : public Planner {
  public:
+  /// Throws std::invalid_argument naming the field if `settings` are out of range.
   Kpiece(const Problem& problem, const KpieceSettings& settings = {});
   std::string_view name() const override { return "kpiece"; }
 
+  /// The settings, KPIECE's own counters and the tree of motions.
+  ///@{
   const KpieceSettings& settings() const { return settings_; }
   const KpieceCounters& kpiece_counters() const { return kpiece_counters_; }
   const Tree& tree() const { return tree_; }
+  ///@}
   const Tree* exploration_tree() const override { return &tree_; }
+  /// The cells of steps 2, 3 and 6 and their grid, for tests and pictures.
+  ///@{
   const KpieceCells& cells() const { return cells_; }
   const Grid& grid() const { return cells_.grid(); }
+  ///@}
   /// The cell of motion (tree node) `node`, and the terms of a cell's importance.
+  ///@{
   Index cell_of(Index node) const { return cell_of_[node]; }
+  ///@}
+  /// A cell's importance, score, coverage C, selections S and creation iteration I (see
+  /// kpiece_cells.hpp).
+  ///@{
   Real cell_importance(Index cell) const { return cells_.importance(cell); }
   Real cell_score(Index cell) const { return cells_.score(cell); }
   Real cell_coverage(Index cell) const { return cells_.coverage(cell); }
   std::int64_t cell_selections(Index cell) const { return cells_.selections(cell); }
   std::int64_t cell_created(Index cell) const { return cells_.created(cell); }
+  ///@}
   /// Motions of the cell that can be expanded (their control has lasted min_control_steps).
   Index expandable_motions(Index cell) const { return cells_.expandable_motions(cell); }
   /// The cell expanded by the last iteration (kNoIndex before the first).
@@ -107,13 +122,13 @@ class Kpiece final : public Planner {
   Real log_good_factor_, log_bad_factor_;
   std::int64_t iteration_ = 0;  ///< I: 1 when the root is added, then one more per iteration
   Index last_cell_ = kNoIndex;
-  /// Per motion (tree node).
+  // Per motion (tree node).
   std::vector<Index> cell_of_;
   std::vector<int> control_steps_;  ///< steps of its control up to this motion's end
   CloseSamples close_samples_;      ///< step 1: the max_close_samples motions nearest the goal
   Index best_node_ = kNoIndex;      ///< the expandable motion nearest the goal so far
   Real best_distance_ = 0.0;
-  /// Scratch space, sized once: no allocation inside step() (except when the tree grows).
+  // Scratch space, sized once: no allocation inside step() (except when the tree grows).
   std::vector<Real> projected_, x_end_, u_, trajectory_;
   std::vector<CellCoord> coords_;
 };

@@ -25,14 +25,19 @@
 
 namespace physplan {
 
+/// KPIECE's grid of cells, what it knows of each, and the interior and exterior heaps.
 class KpieceCells {
  public:
+  /// The heap a cell sits in (kNoHeap: none, it has no expandable motion).
   enum Side : int { kInterior = 0, kExterior = 1, kNoHeap = 2 };
   /// Step 2's choice: the cell, its heap, and whether both heaps had cells to choose from.
   struct Choice {
+    /// The cell chosen (kNoIndex: none), the heap it came from, and whether both heaps had cells.
+    ///@{
     Index cell = kNoIndex;
     Side side = kNoHeap;
     bool both_heaps = false;
+    ///@}
   };
 
   /// One cell size per projected axis (see Grid).
@@ -52,17 +57,27 @@ class KpieceCells {
   Index select_motion(Index cell, Rng& rng) const;
   /// Step 6: the cell's score times exp(log_factor).
   void rescore(Index cell, Real log_factor);
+  /// Forgets every cell and motion.
   void clear();
 
+  /// The grid, and the number of cells.
+  ///@{
   const Grid& grid() const { return grid_; }
   Index size() const { return grid_.size(); }
+  ///@}
+  /// A cell's importance, score, coverage C, selections S and creation iteration I.
+  ///@{
   Real importance(Index cell) const { return std::exp(log_importance_[cell]); }
   Real score(Index cell) const { return std::exp(log_score_[cell]); }
   Real coverage(Index cell) const { return coverage_[cell]; }
   std::int64_t selections(Index cell) const { return selections_[cell]; }
   std::int64_t created(Index cell) const { return created_[cell]; }
+  ///@}
+  /// A cell's expandable motions, and all its motions.
+  ///@{
   Index expandable_motions(Index cell) const { return static_cast<Index>(motions_[cell].size()); }
   Index motion_count(Index cell) const { return motion_count_[cell]; }
+  ///@}
 
  private:
   void update(Index cell);

@@ -37,28 +37,37 @@ namespace physplan {
 /// Parameters and rejects the rest.
 using ParameterMap = std::map<std::string, std::string>;
 
+/// What make_planner() may hand every planner instead of each computing it alike.
 struct SharedEstimates {
   /// SyCLoP's free volume per region (syclop::measure_free_volume() on the problem with the
   /// default decomposition settings, or those the SyCLoP planners are given).
   std::optional<syclop::FreeVolume> syclop_free_volume;
 };
 
+/// A factory's view of the settings: typed reads that name the planner and the setting when the
+/// text is bad, and a record of what was read, so that reject_unknown() can refuse the rest.
 class Parameters {
  public:
+  /// `planner` names the planner in messages; `values` are its settings as text.
   Parameters(std::string planner, ParameterMap values, SharedEstimates shared = {});
   /// The setting `key` read as a number of the fallback's type (an integer: within that type's
   /// range), or `fallback` when it is not given; other text throws, naming the setting.
+  ///@{
   Real get_real(const std::string& key, Real fallback) { return get_number(key, fallback); }
   template <std::integral Int>
   Int get_int(const std::string& key, Int fallback) {
     return get_number(key, fallback);
   }
+  ///@}
+  /// The setting `key` read as a seed (any 64-bit unsigned integer), or `fallback`.
   std::uint64_t get_seed(const std::string& key, std::uint64_t fallback) {
     return get_number(key, fallback);
   }
+  /// The setting `key` as it is written, or `fallback`.
   std::string get_string(const std::string& key, const std::string& fallback);
   /// Throws if any key was never read: a typo is an error, never a silent default.
   void reject_unknown() const;
+  /// The estimates make_planner() was given (empty ones when none).
   const SharedEstimates& shared() const { return shared_; }
 
  private:
@@ -91,11 +100,14 @@ Number Parameters::get_number(const std::string& key, Number fallback) {
   return value;
 }
 
+/// Makes a planner for a problem from its settings; the factory calls reject_unknown() last.
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const Problem&, Parameters&)>;
 
+/// A registered planner: its name, a line saying what it is, and its factory.
 struct PlannerEntry {
   std::string name;         ///< e.g. "rrt"
   std::string description;  ///< one line
+  /// Makes the planner from a problem and its settings.
   PlannerFactory make;
 };
 
@@ -103,8 +115,12 @@ struct PlannerEntry {
 void register_planner(PlannerEntry entry);
 /// The registered names, in registration order ("rrt", ...).
 std::vector<std::string> planner_names();
+/// Whether a planner of that name is registered.
 bool has_planner(std::string_view name);
+/// The entry of that name; throws std::invalid_argument listing the known names if none.
 const PlannerEntry& planner_entry(std::string_view name);
+/// A planner of that name for `problem`, with `settings` as text and the shared estimates; throws
+/// std::invalid_argument naming an unknown planner or a setting that is unknown or bad.
 std::unique_ptr<Planner> make_planner(std::string_view name, const Problem& problem,
                                       const ParameterMap& settings = {},
                                       const SharedEstimates& shared = {});

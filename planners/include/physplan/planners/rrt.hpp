@@ -32,6 +32,7 @@
 
 namespace physplan {
 
+/// RRT's settings, with their defaults.
 struct RrtSettings {
   Real goal_bias = 0.05;                       ///< probability of sampling the goal, in [0, 1]
   int control_samples = 1;                     ///< k controls tried per iteration, >= 1
@@ -42,13 +43,18 @@ struct RrtSettings {
   void validate() const;
 };
 
+/// Kinodynamic RRT; rrt.hpp gives the paper, the steps and the deviations.
 class Rrt final : public Planner {
  public:
+  /// Throws std::invalid_argument naming the field if `settings` are out of range.
   Rrt(const Problem& problem, const RrtSettings& settings = {});
   std::string_view name() const override { return "rrt"; }
 
+  /// The settings and the tree.
+  ///@{
   const RrtSettings& settings() const { return settings_; }
   const Tree& tree() const { return tree_; }
+  ///@}
   const Tree* exploration_tree() const override { return &tree_; }
 
  protected:
@@ -65,7 +71,7 @@ class Rrt final : public Planner {
   std::unique_ptr<NearestNeighbors> nearest_;
   Index best_node_ = kNoIndex;  ///< the node nearest the goal so far
   Real best_distance_ = 0.0;
-  /// Scratch space, sized once: no allocation inside step().
+  // Scratch space, sized once: no allocation inside step().
   std::vector<Real> x_rand_, key_;
   ControlTrials trials_;  ///< x_new and u of step 3
 };

@@ -22,23 +22,30 @@
 
 namespace physplan::syclop {
 
+/// The high level's estimates per region and per edge, the weights and costs made from them,
+/// and the two ways of computing a lead.
 class LeadGraph {
  public:
+  /// Estimates for every region and edge of `decomposition`, all zero; it must outlive the graph.
   explicit LeadGraph(const Decomposition& decomposition);
   void clear();  ///< forgets every estimate (the tree is gone)
 
   /// Updating the estimates. add_coverage() and add_crossing() return whether the estimate grew
   /// (a coverage cell new to the region or to the edge): SyCLoP's notion of progress.
+  ///@{
   bool add_coverage(Index region, int cell);
   bool add_crossing(Index edge, int cell);
   void add_selection(Index region) { ++region_selections_[region]; }
+  ///@}
   void add_lead(std::span<const Index> lead);  ///< counts each edge's inclusion (sel_ij)
 
+  /// Coverage cov_i: the region's coverage cells holding a node.
   int coverage(Index region) const { return region_coverage_[region]; }
   int edge_coverage(Index edge) const { return edge_coverage_[edge]; }           ///< conn_ij
   int edge_lead_inclusions(Index edge) const { return edge_inclusions_[edge]; }  ///< sel_ij
 
   /// The weights above.
+  ///@{
   Real region_weight(Index region) const {
     const Real sel = region_selections_[region];
     return free_volume4_[region] / ((1.0 + region_coverage_[region]) * (1.0 + sel * sel));
@@ -47,14 +54,17 @@ class LeadGraph {
     return edge_factor_[edge] * alpha_[decomposition_.edge_source(edge)] *
            alpha_[decomposition_.edge_target(edge)];
   }
+  ///@}
 
   /// The lead, from region `from` to region `to` inclusive, written into `lead` (a chain of
   /// adjacent regions; just {from} when from == to):
   ///   - shortest_lead: the cheapest chain under edge_cost (Dijkstra);
   ///   - random_lead: the chain a depth-first search finds when it visits neighbours in random
   ///     order (the paper's alternative, which keeps SyCLoP from insisting on one bad lead).
+  ///@{
   void shortest_lead(Index from, Index to, std::vector<Index>& lead);
   void random_lead(Index from, Index to, Rng& rng, std::vector<Index>& lead);
+  ///@}
 
  private:
   bool reach(std::vector<bool>& reached, Index i, int cell) const;

@@ -18,28 +18,38 @@ namespace physplan::syclop {
 
 /// The tree both layers see: its nodes, and each node's region, coverage cell and goal distance.
 struct RegionTree {
+  /// An empty tree of nodes of these dimensions over `regions` regions.
   RegionTree(int state_dimension, int control_dimension, Index regions)
       : tree(state_dimension, control_dimension), region_nodes(static_cast<std::size_t>(regions)) {}
   /// Adds a node (the root when parent is kNoIndex) lying at `where`, `distance` from the goal.
   Index add(Index parent, StateView x, ControlView u, int steps, Location where, Real distance);
+  /// Removes every node.
   void clear();
+  /// Nodes in a region.
   Index region_size(Index region) const { return static_cast<Index>(region_nodes[region].size()); }
 
+  /// The nodes.
   Tree tree;
   std::vector<Location> location;                ///< per node
   std::vector<Real> goal_distance;               ///< per node
   std::vector<std::vector<Index>> region_nodes;  ///< per region: the nodes in it
 };
 
+/// What a low level works with; all of it outlives the low level.
 struct LowLevelContext {  // what a low level works with; it all outlives the low level
+  /// The problem, the decomposition and the tree the low level selects from.
+  ///@{
   const Problem& problem;
   const Decomposition& decomposition;
   const RegionTree& tree;
+  ///@}
   Rng& rng;               ///< the planner's: one seed fixes both layers
   Real goal_bias = 0.05;  ///< see each low level for what it biases
+  /// SyCLoP-RRT's nearest-neighbour structure.
   NearestKind nearest = NearestKind::kKdTree;
 };
 
+/// SyCLoP's continuous layer: the choice of the node to expand from a region (step 4a).
 class LowLevel {
  public:
   virtual ~LowLevel() = default;
@@ -52,6 +62,7 @@ class LowLevel {
 /// x_rand, a random key with its (x, y) in the region (with probability goal_bias a goal sample).
 class LowLevelRrt final : public LowLevel {
  public:
+  /// Indexes the nodes of `context.tree` for the nearest-node search.
   explicit LowLevelRrt(const LowLevelContext& context);
   Index select_node(Index region) override;
   void node_added(Index node) override;
@@ -68,6 +79,7 @@ class LowLevelRrt final : public LowLevel {
 /// cell). With probability goal_bias, the region's node nearest the goal (EST has no sample).
 class LowLevelEst final : public LowLevel {
  public:
+  /// Groups the nodes of `context.tree` by region and coverage cell.
   explicit LowLevelEst(const LowLevelContext& context);
   Index select_node(Index region) override;
   void node_added(Index node) override;
@@ -80,6 +92,7 @@ class LowLevelEst final : public LowLevel {
   std::vector<Index> region_best_;                      ///< per region: its node nearest the goal
 };
 
+/// The low level a Syclop planner uses: SyCLoP-RRT or SyCLoP-EST.
 enum class LowLevelKind { kRrt, kEst };  ///< a new low level derives from LowLevel, joins here
 
 }  // namespace physplan::syclop

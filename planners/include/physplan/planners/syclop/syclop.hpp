@@ -39,6 +39,7 @@
 
 namespace physplan {
 
+/// SyCLoP's settings, with their defaults.
 struct SyclopSettings {
   Real goal_bias = 0.05;                       ///< the low level's goal bias, in [0, 1]
   Real prob_shortest_path = 0.95;              ///< step 1: shortest lead, else random; in [0, 1]
@@ -64,6 +65,7 @@ struct SyclopCounters {
   std::int64_t restarts = 0;           ///< step 6
 };
 
+/// SyCLoP-RRT and SyCLoP-EST; syclop.hpp gives the paper, the steps and the deviations.
 class Syclop final : public Planner {
  public:
   /// "syclop-rrt" or "syclop-est". The decomposition is built at the first step() and kept across
@@ -72,20 +74,31 @@ class Syclop final : public Planner {
          const SyclopSettings& settings = {}, const syclop::FreeVolume* known = nullptr);
   std::string_view name() const override { return name_; }
 
+  /// The settings and SyCLoP's own counters.
+  ///@{
   const SyclopSettings& settings() const { return settings_; }
   const SyclopCounters& syclop_counters() const { return syclop_counters_; }
+  ///@}
 
   /// What the tutorials draw; the decomposition and the lead graph exist from the first step().
+  ///@{
   const syclop::Decomposition* decomposition() const {
     return decomposition_ ? &*decomposition_ : nullptr;
   }
   const syclop::LeadGraph* lead_graph() const { return graph_ ? &*graph_ : nullptr; }
+  ///@}
+  /// The tree with each node's region, coverage cell and goal distance, and the tree alone.
+  ///@{
   const syclop::RegionTree& region_tree() const { return tree_; }
   const Tree& tree() const { return tree_.tree; }
+  ///@}
   const Tree* exploration_tree() const override { return &tree_.tree; }
+  /// The current lead, its available regions, and the goal regions (one entry per goal sample).
+  ///@{
   std::span<const Index> lead() const { return lead_; }
   std::span<const Index> available_regions() const { return available_; }
   std::span<const Index> goal_regions() const { return goal_regions_; }
+  ///@}
 
  protected:
   void setup() override;
@@ -110,7 +123,7 @@ class Syclop final : public Planner {
   syclop::RegionTree tree_;
   std::unique_ptr<syclop::LowLevel> low_level_;
 
-  /// Where the loops stand: steps 1-2 are due when no selection is left, step 3 when no expansion.
+  // Where the loops stand: steps 1-2 are due when no selection is left, step 3 when no expansion.
   int selections_left_ = 0;
   int expansions_left_ = 0;
   Index region_ = kNoIndex;            ///< the region being expanded
