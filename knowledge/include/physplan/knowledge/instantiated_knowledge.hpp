@@ -15,6 +15,7 @@
 
 namespace physplan::knowledge {
 
+/// How one body moved during a step, and where it is after it (floor plane, length units).
 struct BodyMotion {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();      ///< after the step
   double yaw = 0.0;                                        ///< after the step, rad
@@ -23,14 +24,17 @@ struct BodyMotion {
   double z = 0.0;                                          ///< height of the centre
 };
 
+/// The per-step view the rules reason over; one update() per propagation step.
 class InstantiatedKnowledge {
  public:
+  /// Over the bodies of `abstract`, which must outlive it.
   explicit InstantiatedKnowledge(const AbstractKnowledge& abstract);
 
   /// Refreshes everything for the step before -> after whose resulting contacts are `contacts`.
   /// `before` may be empty (a state on its own: no motion).
   void update(StateView before, StateView after, std::span<const physics::Contact> contacts);
 
+  /// The abstract knowledge it was made from.
   const AbstractKnowledge& abstract() const { return abstract_; }
   /// Who touches whom after the step: the contacts as physics found them (not copied; valid until
   /// the next update).
@@ -42,8 +46,11 @@ class InstantiatedKnowledge {
   Eigen::Vector2d normal_in_b(const physics::Contact& c) const;
   /// Motion of a movable scene body (index in scene.bodies); for fixed ones, their pose.
   const BodyMotion& motion(int body) const { return motion_[static_cast<std::size_t>(body)]; }
+  /// The robot's motion, and the state after the step.
+  ///@{
   const BodyMotion& robot() const { return robot_; }
   StateView state() const { return after_; }
+  ///@}
 
  private:
   BodyMotion motion_of(StateView before, StateView after, int offset) const;

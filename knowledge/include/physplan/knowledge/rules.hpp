@@ -24,19 +24,28 @@
 
 namespace physplan::knowledge {
 
+/// A rule's answer: ok, or the reason it is not.
 struct Verdict {
-  bool ok = true;
+  bool ok = true;      ///< whether the step is allowed
   std::string reason;  ///< empty when ok
+  /// An ok verdict, and a failing one with its reason.
+  ///@{
   static Verdict pass() { return {}; }
   static Verdict fail(std::string why) { return {false, std::move(why)}; }
+  ///@}
 };
 
+/// A manipulation constraint: a name, a one-line description and a check of one step.
 class Rule {
  public:
   virtual ~Rule() = default;
+  /// The rule's name ("axis-only"), its one-line description, and its check of the step `now`
+  /// describes.
+  ///@{
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
   virtual Verdict check(const InstantiatedKnowledge& now) const = 0;
+  ///@}
 };
 
 /// Tolerances of the paper's rules (lengths in the scene's unit).
@@ -47,9 +56,12 @@ struct RuleTolerances {
   void validate() const;         ///< throws std::invalid_argument naming the field
 };
 
+/// The paper's three rules (see the file comment).
+///@{
 std::unique_ptr<Rule> axis_only_rule(RuleTolerances tolerances = {});
 std::unique_ptr<Rule> in_bounds_rule();
 std::unique_ptr<Rule> free_push_rule();
+///@}
 
 /// A rule from a name, a description and a function: the few lines a student writes.
 std::unique_ptr<Rule> make_rule(std::string name, std::string description,

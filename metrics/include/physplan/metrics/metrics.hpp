@@ -26,17 +26,26 @@
 
 namespace physplan::metrics {
 
+/// The criteria above, each on a recorded trajectory: action [N s L], power [N L / s],
+/// smoothness [L^2 / s^5], duration [s] and the robot's path length [L].
+///@{
 Real action(const Trajectory& t);
 Real power(const Trajectory& t);
 Real smoothness(const Trajectory& t);
 Real duration(const Trajectory& t);
 Real path_length(const Trajectory& t);
+///@}
 
+/// Every criterion of one trajectory, and its number of segments.
 struct Summary {
+  /// The criteria, as the functions above compute them.
+  ///@{
   Real action = 0.0, power = 0.0, smoothness = 0.0;
   Real duration = 0.0, path_length = 0.0;
-  int segments = 0;
+  ///@}
+  int segments = 0;  ///< path segments
 };
+/// The Summary of `t`.
 Summary summarize(const Trajectory& t);
 
 }  // namespace physplan::metrics

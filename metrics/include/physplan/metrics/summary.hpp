@@ -12,13 +12,19 @@
 
 namespace physplan::metrics {
 
+/// A confidence interval [low, high].
 struct Interval {
-  Real low = 0.0, high = 0.0;
+  Real low = 0.0;   ///< the lower bound
+  Real high = 0.0;  ///< the upper bound
 };
 
+/// Statistics of the finite values of a sample.
 struct Statistics {
-  int n = 0;
+  int n = 0;  ///< finite values
+  /// Of the finite values (all 0 when there is none).
+  ///@{
   Real mean = 0.0, median = 0.0, stddev = 0.0, min = 0.0, max = 0.0;
+  ///@}
   Interval mean_ci;    ///< 95 %, Student's t (needs n >= 2; else the mean itself)
   Interval median_ci;  ///< 95 %, distribution-free, from order statistics (binomial)
 };
@@ -32,20 +38,25 @@ Real quantile(std::vector<Real> values, Real q);
 
 /// Success rate with a 95 % Wilson score interval.
 struct Rate {
+  /// Successes out of trials, their share (0 when there is no trial) and its 95 % interval.
+  ///@{
   int successes = 0, trials = 0;
   Real rate = 0.0;
   Interval ci;
+  ///@}
 };
+/// The Rate of `successes` out of `trials`.
 Rate success_rate(int successes, int trials);
 
 /// Two-sided Mann-Whitney U test of "a and b come from the same distribution". Exact p-value when
 /// both samples have at most 20 values and there are no ties; the normal approximation with tie
 /// and continuity corrections otherwise. p = 1 when either sample is empty.
 struct UTest {
-  Real u = 0.0;  ///< U of sample a
-  Real p_value = 1.0;
-  bool exact = false;
+  Real u = 0.0;        ///< U of sample a
+  Real p_value = 1.0;  ///< two-sided
+  bool exact = false;  ///< whether p is exact or the normal approximation
 };
+/// The test of sample `a` against sample `b`.
 UTest mann_whitney_u(const std::vector<Real>& a, const std::vector<Real>& b);
 
 /// Two-sided Fisher exact test of "a and b succeed equally often", from successes out of trials

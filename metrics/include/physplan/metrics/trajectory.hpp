@@ -12,23 +12,32 @@
 
 namespace physplan::metrics {
 
+/// A solution replayed step by step: the robot's position and the force at every propagation
+/// step.
 struct Trajectory {
   Real dt = 0.0;                   ///< one propagation step [s]
-  std::vector<Real> x, y;          ///< robot position at t = k dt, k = 0..steps (start included)
-  std::vector<Real> fx, fy;        ///< force applied during step k (k = 0..steps-1) [N]
+  std::vector<Real> x;             ///< the robot's x at t = k dt, k = 0..steps (start included)
+  std::vector<Real> y;             ///< its y, likewise
+  std::vector<Real> fx;            ///< the force's x during step k (k = 0..steps-1) [N]
+  std::vector<Real> fy;            ///< its y, likewise
   std::vector<int> segment;        ///< which path segment step k belongs to
   std::vector<int> segment_begin;  ///< first step of each segment; segment_begin.back() = steps
   bool all_steps_valid = true;     ///< the propagator accepted every step of the replay
 
+  /// Propagation steps, and path segments.
+  ///@{
   int steps() const { return static_cast<int>(fx.size()); }
   int segments() const { return static_cast<int>(segment_begin.size()) - 1; }
+  ///@}
 };
 
 /// Where the robot's position and force live: state coordinates of x and y, control axes of
 /// fx and fy. The defaults fit both the point mass and the push world (robot first).
 struct RobotLayout {
-  int x = 0, y = 1;
-  int fx = 0, fy = 1;
+  int x = 0;   ///< the state coordinate of the robot's x
+  int y = 1;   ///< ... of its y
+  int fx = 0;  ///< the control axis of the force's x
+  int fy = 1;  ///< ... of its y
 };
 
 /// Replays `path` from its first state under `problem`'s propagator (segments chained, as the

@@ -25,9 +25,11 @@
 
 namespace physplan::physics {
 
+///@{
 /// Who takes part in a contact: a scene body index (0, 1, ...), the robot, or the floor.
 inline constexpr int kRobotId = -1;
 inline constexpr int kFloorId = -2;
+///@}
 
 /// A floor contact is made for every corner closer to the floor than this (in length units).
 /// It lets a resting body keep its support contacts from one step to the next (the contact's depth
@@ -47,6 +49,7 @@ struct Contact {
   Eigen::Vector3d normal;    ///< unit, pointing from a towards b (FCL's convention)
   double depth = 0.0;        ///< penetration, >= 0
 
+  /// Whether `who` (a body index, kRobotId or kFloorId) is a or b.
   bool involves(int who) const { return a == who || b == who; }
 };
 
@@ -56,6 +59,7 @@ struct Contact {
 /// uninitialised: begin from BodyPose::Identity().
 using BodyPose = Eigen::Isometry3d;
 
+/// Finds the contacts of a scene's bodies at given poses (FCL for shapes, its own floor test).
 class ContactGenerator {
  public:
   /// Movable participants, in the order of poses given to collide(): slot 0 is the robot, slot
@@ -65,8 +69,12 @@ class ContactGenerator {
   ContactGenerator(const ContactGenerator&) = delete;
   ContactGenerator& operator=(const ContactGenerator&) = delete;
 
+  /// The scene body index of each movable slot after the robot, and the number of slots (the
+  /// robot's included).
+  ///@{
   const std::vector<int>& movable_bodies() const { return movable_; }
   int slot_count() const { return static_cast<int>(movable_.size()) + 1; }
+  ///@}
   /// The participant id of a slot: kRobotId for slot 0, else the scene body index.
   int id_of_slot(int slot) const { return slot == 0 ? kRobotId : movable_[slot - 1]; }
 

@@ -16,14 +16,20 @@
 
 namespace physplan::physics {
 
+/// What find_free_path() found, with its grid (for pictures).
 struct FreePathResult {
-  bool exists = false;        ///< a free path reaches a point within the goal radius
-  bool start_free = false;    ///< the start itself is collision-free
+  bool exists = false;      ///< a free path reaches a point within the goal radius
+  bool start_free = false;  ///< the start itself is collision-free
+  ///@{
   int columns = 0, rows = 0;  ///< grid size; cell (i, j) is centred at (x0 + i h, y0 + j h)
+  ///@}
+  /// The centre of cell (0, 0) and the cell size h, in length units.
+  ///@{
   double x0 = 0.0, y0 = 0.0, cell = 1.0;
+  ///@}
   std::vector<char> free;     ///< rows * columns: the robot's centre may be there
   std::vector<char> reached;  ///< rows * columns: reachable from the start
-  int reached_count = 0;
+  int reached_count = 0;      ///< cells in `reached`
 };
 
 /// The largest grid find_free_path fills (64 MiB of flags each for `free` and `reached`).

@@ -47,6 +47,7 @@ namespace physplan::physics {
 class StepValidator {
  public:
   virtual ~StepValidator() = default;
+  /// Whether the step from `before` to `after`, with `contacts` at `after`, is allowed.
   virtual bool is_step_valid(StateView before, StateView after,
                              std::span<const Contact> contacts) = 0;
   /// A state on its own (the start). Accepts everything unless overridden.
@@ -65,10 +66,13 @@ enum class StopReason {
   kDegenerate,  ///< a contact without a unit normal, or a state ODE cannot integrate (world.hpp)
   kDeadline,    ///< the planner's deadline passed: the step was not finished (not a refusal)
 };
+/// A short phrase for messages: "robot touches a fixed body", ...
 const char* to_string(StopReason reason);
 /// stops() has an entry per reason from kNone (always 0) to kDegenerate: those that refuse a step.
 inline constexpr int kCountedStopReasons = static_cast<int>(StopReason::kDegenerate) + 1;
 
+/// The push world as a propagator: ODE steps under the control force, then physics' checks and
+/// the validator (the steps in push_system.hpp).
 class PushPropagator final : public Propagator {
  public:
   /// The world is built from `scene`; `space` gives the bounds to check (it must outlive this).
@@ -83,14 +87,20 @@ class PushPropagator final : public Propagator {
 
   /// Not owned; null removes it.
   void set_validator(StepValidator* validator) { validator_ = validator; }
+  /// The validator plugged in (null: none), and why the last propagation stopped.
+  ///@{
   StepValidator* validator() const { return validator_; }
   StopReason last_stop_reason() const { return last_stop_; }
+  ///@}
   /// Steps refused, per reason (index: StopReason; kDeadline refuses nothing and is not
   /// counted), since construction.
   const std::array<std::int64_t, kCountedStopReasons>& stops() const { return stops_; }
 
+  /// The World the propagation runs in.
+  ///@{
   World& world() { return world_; }
   const World& world() const { return world_; }
+  ///@}
 
  private:
   bool robot_touches_fixed() const;
@@ -105,18 +115,24 @@ class PushPropagator final : public Propagator {
   std::array<std::int64_t, kCountedStopReasons> stops_{};
 };
 
+/// A scene made into a planning problem: it owns the spaces, the goal and the propagator, and
+/// every Problem it hands out points into it.
 class PushSystem {
  public:
+  /// Builds the spaces, the goal and the propagator from `scene` (copied).
   explicit PushSystem(const Scene& scene);
   PushSystem(const PushSystem&) = delete;  ///< problems point into it
   PushSystem& operator=(const PushSystem&) = delete;
 
+  /// The scene, the parts it was built into, and the world the propagator steps.
+  ///@{
   const Scene& scene() const { return scene_; }
   const StateSpace& state_space() const { return *space_; }
   const ControlSpace& control_space() const { return controls_; }
   const BallGoal& goal() const { return goal_; }
   PushPropagator& propagator() { return *propagator_; }
   World& world() { return propagator_->world(); }
+  ///@}
   /// The scene's initial state (everything at rest at its pose), canonical.
   const std::vector<Real>& start() const { return start_; }
 
@@ -125,6 +141,7 @@ class PushSystem {
 
   /// Where a body's 13 numbers start in a state, or -1 for a fixed body. The robot is at 0.
   int state_offset(int body_index) const;
+  /// Plugs a validator (e.g. knowledge::RuleSet) into the propagator; not owned, null removes it.
   void set_validator(StepValidator* validator) { propagator_->set_validator(validator); }
 
  private:

@@ -35,11 +35,15 @@ class SceneError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// --- What the loader accepts ---------------------------------------------------------------
-/// Every value below was chosen well inside what ODE survives (bench/scenes/SCHEMA.md, "Accepted
-/// values", says how that was found and what the units mean). Bounds are inclusive.
+// --- What the loader accepts ---------------------------------------------------------------
+// Every value below was chosen well inside what ODE survives (bench/scenes/SCHEMA.md, "Accepted
+// values", says how that was found and what the units mean). Bounds are inclusive.
+
+/// A closed interval [low, high] of accepted values.
 struct AcceptedRange {
-  double low, high;
+  double low;   ///< the least value accepted
+  double high;  ///< the largest value accepted
+  /// Whether v lies in [low, high].
   bool contains(double v) const { return v >= low && v <= high; }
 };
 inline constexpr AcceptedRange kAcceptedMass{1e-3, 1e3};  ///< kg: the robot and every movable body
@@ -57,60 +61,76 @@ inline constexpr int kMaxSolverIterations = 1000;            ///< world.solver_i
 /// Bodies may touch at the start but not overlap: two bodies (or the robot and a body) may sit at
 /// most this deep in each other (length units). Two fixed bodies may overlap (a room's corners).
 inline constexpr double kTouchTolerance = 1e-3;
-/// Sizes of the text: what a scene file may hold.
+// Sizes of the text: what a scene file may hold.
 inline constexpr std::size_t kMaxSceneBytes = std::size_t{4} << 20;  ///< 4 MiB: ~35 000 bodies
-inline constexpr std::size_t kMaxBodies = 20000;
-inline constexpr std::size_t kMaxWordLength = 100;  ///< a name, a material, the length unit
-inline constexpr std::size_t kMaxDescriptionLength = 1000;
+inline constexpr std::size_t kMaxBodies = 20000;                     ///< bodies in one scene
+inline constexpr std::size_t kMaxWordLength = 100;          ///< a name, a material, the length unit
+inline constexpr std::size_t kMaxDescriptionLength = 1000;  ///< characters of the description
 
+/// A body's shape (SCHEMA.md: box, triangular_prism, convex_polygon, sphere).
 enum class Shape { kBox, kTriangularPrism, kConvexPolygon, kSphere };
+/// Fixed bodies never move; free ones may be pushed anywhere; constrained ones only along their
+/// axis (the paper's three kinds of body).
 enum class Category { kFixed, kFree, kConstrained };
+/// The axis a constrained body may be pushed along.
 enum class Axis { kX, kY };
-enum class AxisFrame { kWorld, kBody };  ///< the frame the allowed axis of a constrained body is in
-enum class Solver { kStep, kQuickStep };  ///< dWorldStep (exact, deterministic) or dWorldQuickStep
+/// The frame the allowed axis of a constrained body is in.
+enum class AxisFrame { kWorld, kBody };
+/// dWorldStep (exact, deterministic) or dWorldQuickStep.
+enum class Solver { kStep, kQuickStep };
 
+/// The name the scene file uses: "box", "fixed", "x", "world", ...
+///@{
 const char* to_string(Shape shape);
 const char* to_string(Category category);
 const char* to_string(Axis axis);
 const char* to_string(AxisFrame frame);
+///@}
 
 /// Coulomb friction coefficient between two materials (order does not matter).
 struct FrictionPair {
+  /// The two materials.
+  ///@{
   std::string a, b;
-  double mu = 0.0;
-  int line = 0;  ///< where the pair starts in its file (1-based; 0 when built in code)
+  ///@}
+  double mu = 0.0;  ///< Coulomb mu, in [0, 1000]
+  int line = 0;     ///< where the pair starts in its file (1-based; 0 when built in code)
 };
 
+/// The scene file's `world` section: ODE's parameters, the contacts and friction.
 struct WorldSpec {
-  Eigen::Vector3d gravity{0.0, 0.0, -9.8};
-  double ode_step = 0.07;  ///< s, the ODE integration step
-  Solver solver = Solver::kStep;
-  int solver_iterations = 20;  ///< used by dWorldQuickStep only
-  double erp = 0.8;            ///< world error reduction parameter (joints)
-  double cfm = 1e-5;           ///< world constraint force mixing
-  double contact_erp = 0.8;    ///< soft ERP of contact joints
-  double contact_cfm = 1e-6;   ///< soft CFM of contact joints (small = stiff)
-  int max_contacts_per_pair = 4;
-  bool sleep_resting_bodies = true;  ///< bodies at rest sit a step out (see World::step)
-  double default_mu = 0.15;          ///< Coulomb mu for pairs the table does not name
-  std::vector<FrictionPair> friction;
+  Eigen::Vector3d gravity{0.0, 0.0, -9.8};  ///< units/s^2, each component in [-1000, 1000]
+  double ode_step = 0.07;                   ///< s, the ODE integration step
+  Solver solver = Solver::kStep;            ///< dWorldStep by default
+  int solver_iterations = 20;               ///< used by dWorldQuickStep only
+  double erp = 0.8;                         ///< world error reduction parameter (joints)
+  double cfm = 1e-5;                        ///< world constraint force mixing
+  double contact_erp = 0.8;                 ///< soft ERP of contact joints
+  double contact_cfm = 1e-6;                ///< soft CFM of contact joints (small = stiff)
+  int max_contacts_per_pair = 4;            ///< FCL contacts between two bodies, 1..8
+  bool sleep_resting_bodies = true;         ///< bodies at rest sit a step out (see World::step)
+  double default_mu = 0.15;                 ///< Coulomb mu for pairs the table does not name
+  std::vector<FrictionPair> friction;       ///< mu of material pairs
 };
 
+/// The robot: a sphere resting on the floor.
 struct RobotSpec {
-  double radius = 10.0;
-  double mass = 1.0;
-  Eigen::Vector2d start{0.0, 0.0};
-  std::string material = "robot";
+  double radius = 10.0;             ///< units, in [0.1, 10000]
+  double mass = 1.0;                ///< kg, in [0.001, 1000]
+  Eigen::Vector2d start{0.0, 0.0};  ///< the centre's (x, y); it rests on the floor at z = radius
+  std::string material = "robot";   ///< its material in the friction table
 };
 
+/// The goal: the robot's centre within `radius` of `position`.
 struct GoalSpec {
-  Eigen::Vector2d position{0.0, 0.0};
-  double radius = 10.0;
+  Eigen::Vector2d position{0.0, 0.0};  ///< (x, y) in length units
+  double radius = 10.0;                ///< > 0, in length units
 };
 
+/// One body of the scene, as its file describes it.
 struct BodySpec {
-  std::string name;
-  Shape shape = Shape::kBox;
+  std::string name;           ///< unique in the scene
+  Shape shape = Shape::kBox;  ///< box by default
   /// Box: size = (x, y, z) edge lengths. Sphere: size = (2r, 2r, 2r). Prism and polygon: the
   /// polygon's bounding box in the body frame and the height; their outline is `polygon`.
   Eigen::Vector3d size{0.0, 0.0, 0.0};
@@ -119,14 +139,17 @@ struct BodySpec {
   /// The outline in the body frame, counter-clockwise, centred on its centroid (prism, polygon;
   /// for a box the 4 corners). Empty for a sphere.
   std::vector<Eigen::Vector2d> polygon;
+  ///@{
   double x = 0.0, y = 0.0, yaw_deg = 0.0;  ///< pose of the centre (the centre of mass)
-  double mass = 0.0;                       ///< kg, movable bodies only (0 for fixed)
-  Category category = Category::kFixed;
-  Axis axis = Axis::kX;  ///< constrained bodies only
-  AxisFrame axis_frame = AxisFrame::kWorld;
-  std::string material;  ///< defaults to the category's name
-  int line = 0;          ///< where the body starts in its file (1-based)
+  ///@}
+  double mass = 0.0;                         ///< kg, movable bodies only (0 for fixed)
+  Category category = Category::kFixed;      ///< fixed, free or constrained
+  Axis axis = Axis::kX;                      ///< constrained bodies only
+  AxisFrame axis_frame = AxisFrame::kWorld;  ///< constrained bodies only
+  std::string material;                      ///< defaults to the category's name
+  int line = 0;                              ///< where the body starts in its file (1-based)
 
+  /// Whether the body may move (free or constrained).
   bool movable() const { return category != Category::kFixed; }
   /// The centre's height when resting on the floor (z = 0).
   double rest_z() const { return shape == Shape::kSphere ? radius : 0.5 * height; }
@@ -134,40 +157,47 @@ struct BodySpec {
   Eigen::Vector2d allowed_axis_world() const;
 };
 
+/// The state bounds, (min, max) per axis: a state with a movable body outside them is invalid.
 struct StateBounds {
-  std::array<double, 2> x{-150.0, 150.0};
-  std::array<double, 2> y{-150.0, 150.0};
-  std::array<double, 2> z{-5.0, 40.0};
+  std::array<double, 2> x{-150.0, 150.0};               ///< a body's centre, length units
+  std::array<double, 2> y{-150.0, 150.0};               ///< likewise
+  std::array<double, 2> z{-5.0, 40.0};                  ///< likewise
   std::array<double, 2> linear_velocity{-20.0, 20.0};   ///< per axis
   std::array<double, 2> angular_velocity{-20.0, 20.0};  ///< per axis
 };
 
+/// The scene file's `planning` section: the paper's planner parameters.
 struct PlanningDefaults {
   std::array<double, 2> control_bounds{-10.0, 10.0};  ///< N, per axis (fx, fy)
   double propagation_step = 0.07;                     ///< s, an integer multiple of ode_step
-  int min_control_steps = 10;
-  int max_control_steps = 50;
-  double goal_bias = 0.05;
+  int min_control_steps = 10;  ///< a control lasts min..max propagation steps
+  int max_control_steps = 50;  ///< 1 <= min <= max
+  double goal_bias = 0.05;     ///< probability of sampling the goal, in [0, 1]
 
   /// ODE steps per propagation step (propagation_step / ode_step, checked to be an integer).
   int ode_steps_per_propagation_step(const WorldSpec& world) const;
 };
 
+/// A whole scene, as loaded from a file or built in code.
 struct Scene {
   std::string source;       ///< the file it was read from (or the name given to parse_scene)
   std::string length_unit;  ///< informative: what one length unit means, e.g. "mm"
-  std::string description;
+  std::string description;  ///< optional, at most 1000 characters
+  /// The file's sections.
+  ///@{
   WorldSpec world;
   RobotSpec robot;
   GoalSpec goal;
   std::vector<BodySpec> bodies;
   StateBounds bounds;
   PlanningDefaults planning;
+  ///@}
 
   /// Index of the body with that name, or -1.
   int find_body(const std::string& name) const;
   /// Coulomb mu between two materials, from the friction table (default_mu otherwise).
   double friction(const std::string& a, const std::string& b) const;
+  /// Bodies of that category.
   int count(Category category) const;
 };
 

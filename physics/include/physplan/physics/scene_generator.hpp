@@ -26,6 +26,7 @@
 
 namespace physplan::physics {
 
+/// What a clutter scene is made of; every field is the flag of the same name (defaults shown).
 struct ClutterSettings {
   std::string name = "clutter";          ///< the scene's description starts with it
   std::array<double, 2> room{300, 300};  ///< inner size of the walled room (x, y), units: 50..10000
@@ -40,6 +41,7 @@ struct ClutterSettings {
   std::array<double, 2> start{-120, 120};  ///< the robot's start, inside the room
   std::array<double, 2> goal{120, -120};   ///< the goal disc's centre (radius robot_radius)
   double gap = 1.0;                        ///< units kept free around every placed body; > 0
+  /// The scene generator's seed: the same settings give the same file, byte for byte.
   std::uint64_t seed = 1;
 
   /// Throws std::invalid_argument naming the flag (--cube-size) and the accepted range.

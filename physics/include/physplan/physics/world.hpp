@@ -55,7 +55,9 @@ namespace physplan::physics {
 
 inline constexpr int kBodyStateSize = 13;  ///< x y z, qw qx qy qz, vx vy vz, wx wy wz
 /// Offsets within one body's 13 numbers.
+///@{
 inline constexpr int kPos = 0, kQuat = 3, kLinVel = 7, kAngVel = 10;
+///@}
 
 /// What one World::step did. The push propagator takes a step only when it is kOk.
 enum class StepResult {
@@ -64,31 +66,41 @@ enum class StepResult {
   kDegenerate,    ///< integrated into a configuration ODE must not step from (see degenerate())
   kRefused,       ///< not integrated: the world was degenerate or the force not finite; unchanged
 };
+/// A short phrase for messages: "ok", "ODE's LCP solver failed", ...
 const char* to_string(StepResult result);
 
 /// dInitODE2 once per process (thread-safe) and ODE's per-thread data for the calling thread.
 /// Every World calls it; call it yourself before using ODE directly (the tutorial does).
 void ensure_ode_initialised();
 
+/// The push world of one scene: ODE bodies for the robot and the movable bodies, contacts from
+/// FCL and the floor, and the copies between a state and ODE.
 class World {
  public:
+  /// Builds the ODE world of `scene` (with a threading implementation of its own), its bodies and
+  /// its contact generator; the scene is copied.
   explicit World(const Scene& scene);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
+  /// The scene the world was built from.
   const Scene& scene() const { return scene_; }
   /// Movable participants: slot 0 is the robot, slot i > 0 is scene body movable_bodies()[i - 1].
   int slot_count() const { return static_cast<int>(bodies_.size()); }
+  /// The scene body index of each movable slot after the robot, and the state's length (13 per
+  /// slot).
+  ///@{
   const std::vector<int>& movable_bodies() const { return contacts_gen_.movable_bodies(); }
   int state_dimension() const { return kBodyStateSize * slot_count(); }
+  ///@}
   /// ODE steps per propagation step (1 for the paper's scenes).
   int substeps() const { return substeps_; }
 
-  /// A state is the planner's copy of the world (a planner keeps thousands of them); ODE keeps
-  /// the one it integrates inside its bodies. write_state and read_state are the two copies
-  /// between them.
-  ///
+  // A state is the planner's copy of the world (a planner keeps thousands of them); ODE keeps
+  // the one it integrates inside its bodies. write_state and read_state are the two copies
+  // between them.
+  //
   /// The state of the scene file: everything at rest on the floor at its pose, canonical.
   std::vector<Real> initial_state();
   /// Sets every body's position, orientation, velocities (orientation made canonical; forces
@@ -126,8 +138,11 @@ class World {
   /// Whether slot's body sat out the last step, at rest (see step()).
   bool was_resting(int slot) const { return resting_[static_cast<std::size_t>(slot)] != 0; }
 
+  /// ODE's world and the ODE body of a slot, for tests and tutorials that use ODE directly.
+  ///@{
   dWorldID ode_world() const { return world_; }
   dBodyID ode_body(int slot) const { return bodies_[static_cast<std::size_t>(slot)]; }
+  ///@}
 
  private:
   void collide();

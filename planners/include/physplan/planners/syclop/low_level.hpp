@@ -92,7 +92,8 @@ class LowLevelEst final : public LowLevel {
   std::vector<Index> region_best_;                      ///< per region: its node nearest the goal
 };
 
-/// The low level a Syclop planner uses: SyCLoP-RRT or SyCLoP-EST.
-enum class LowLevelKind { kRrt, kEst };  ///< a new low level derives from LowLevel, joins here
+/// The low level a Syclop planner uses: SyCLoP-RRT or SyCLoP-EST. A new low level derives from
+/// LowLevel and joins here.
+enum class LowLevelKind { kRrt, kEst };
 
 }  // namespace physplan::syclop
