@@ -3,10 +3,12 @@
 /// physplan-bench's command line, parsed into what to do without doing any of it: every refusal
 /// of a flag comes before any work, and the parser can be fuzzed on its own (fuzz/).
 ///
+///   ```text
 ///   physplan-bench [--scenes paper_a,paper_b,paper_c | FILE.yaml ...] [--planners rrt,est,...]
 ///                  [--runs N] [--time-limit SECONDS] [--seed S] [--workers N] [--out DIR]
 ///                  [--resume] [--shard K/N] [--no-rules] [--memory-limit MB]
 ///   physplan-bench merge DIR... --out DIR [--force]
+///   ```
 ///
 /// Numbers are read strictly: a whole number is digits only and in range ("--seed -1" and
 /// "--runs 3x" are refused), "--shard" is exactly K/N, "--time-limit" a finite number.
@@ -21,18 +23,22 @@
 
 namespace physplan::bench {
 
+/// Run the benchmark (the default command).
 struct BenchCommand {
-  Config config;  ///< validated (runner.hpp's validate), scenes resolved
-  bool resume = false;
+  Config config;        ///< validated (runner.hpp's validate), scenes resolved
+  bool resume = false;  ///< --resume: keep and skip the runs already in the output folder
 };
+/// `merge DIR... --out DIR`: join the results of shards.
 struct MergeCommand {
-  std::vector<std::string> dirs;
-  std::string out;
-  bool force = false;  ///< replace the results already in `out`
+  std::vector<std::string> dirs;  ///< the folders merged
+  std::string out;                ///< --out: the folder written
+  bool force = false;             ///< replace the results already in `out`
 };
+/// --help.
 struct HelpCommand {
   std::string text;  ///< --help: print it and exit 0
 };
+/// What a command line asks for.
 using Command = std::variant<BenchCommand, MergeCommand, HelpCommand>;
 
 /// `args`: the arguments after the program's name. Throws std::invalid_argument naming the flag

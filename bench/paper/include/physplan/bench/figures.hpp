@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// The report's figures (SVG, 800 px wide), drawn with the chart component (chart.hpp):
+///   ```text
 ///   figure_time.svg              the paper's Fig. 4: mean planning time per planner, grouped by
 ///                                scene and overall, a failure counted at the limit; log axis,
 ///                                95 % CIs, the time limit drawn when a run came near it
@@ -10,6 +11,7 @@
 ///   figure_success_over_time.svg per scene and overall, the share of runs solved by time t,
 ///                                one step line per planner; log time axis up to the limit
 ///   figure_{success,action,power,smoothness}.svg  the paper's Figs. 5-8: bars with 95 % CIs
+///   ```
 #pragma once
 
 #include <string>
@@ -20,10 +22,12 @@
 
 namespace physplan::bench {
 
-/// The figures in the report's order: file name (figure_<key>.svg) and a one-line caption.
+/// The figures in the report's order: file name (`figure_<key>.svg`) and a one-line caption.
 struct FigureInfo {
-  std::string key, caption;
+  std::string key;      ///< the file is `figure_<key>.svg`
+  std::string caption;  ///< one line
 };
+/// Every figure write_figures() writes, in the report's order.
 const std::vector<FigureInfo>& figure_infos();
 
 /// Writes every figure above into `out_dir`; returns the files written. `length_unit` replaces

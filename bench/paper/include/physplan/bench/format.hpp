@@ -20,17 +20,20 @@ std::string interval(const metrics::Interval& ci);  ///< "[0.1, 0.2]"
 std::string percent(double share);                  ///< 0.031 -> "3.1 %"
 std::string p_value(double p);                      ///< "< 0.001" or "0.029"
 /// The shortest text that reads back as the same double ("0.1", "12.5"); empty when absent.
+///@{
 std::string exact_number(double v);
 std::string exact_number(const std::optional<double>& v);
+///@}
 /// A metric's unit with "L" replaced by the scenes' length unit: "N s L" -> "N s mm".
 std::string with_unit(const std::string& unit, const std::string& length_unit);
 
 /// A table of text cells, written as Markdown (padded, readable in a terminal) or as HTML.
 struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::string align;  ///< one 'l' or 'r' per column
+  std::vector<std::string> header;             ///< one name per column
+  std::vector<std::vector<std::string>> rows;  ///< each as many cells as the header
+  std::string align;                           ///< one 'l' or 'r' per column
 };
+/// The table in Markdown, its columns padded to their widest cell.
 std::string markdown(const Table& table);
 std::string html(const Table& table);  ///< every cell escaped
 

@@ -3,12 +3,14 @@
 /// physplan-bench's whole program as a function, so that an executable of one's own can run the
 /// paper's benchmark with planners (and rules) of its own registered first:
 ///
+///   ```
 ///   #include "physplan/bench/main.hpp"
 ///   #include "physplan/planners/registry.hpp"
 ///   int main(int argc, char** argv) {
 ///     physplan::register_planner({"my-planner", "one line", make_my_planner});
 ///     return physplan::bench::main(argc, argv);  // the flags of command_line.hpp
 ///   }
+///   ```
 ///
 /// Every run is planned in a child process forked from the caller's, so what the caller
 /// registered before the call is what every run sees. Names starting with "my-" are left out of

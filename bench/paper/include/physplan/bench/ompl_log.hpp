@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// <scene>.log: an OMPL benchmark log of one scene, which OMPL's ompl_benchmark_statistics reads
+/// `<scene>.log`: an OMPL benchmark log of one scene, which OMPL's ompl_benchmark_statistics reads
 /// into the Planner Arena database. Per scene: a header, the experiment properties, then per
 /// planner `control_<Name>` with its common properties and one line per run, OMPL's own run
 /// properties first (time, solved, status, ...), then physplan's (metrics, counters).
@@ -14,6 +14,7 @@
 
 namespace physplan::bench {
 
+/// What an OMPL log records besides the runs.
 struct OmplLogOptions {
   std::string started_at;  ///< when the benchmark started, "YYYY-MM-DD HH:MM:SS"; empty: now
   std::string host;        ///< empty: this machine's name

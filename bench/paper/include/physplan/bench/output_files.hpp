@@ -2,6 +2,7 @@
 /// @file
 /// Writing physplan-bench's output folder so that what it reports as written is on disk, whole:
 ///
+///   ```text
 ///   FolderLock    an flock on DIR/.lock, held for a whole benchmark or merge: a second process
 ///                 that would write the same folder is refused at once, told the holder's pid;
 ///   RecordLog     results.jsonl opened for appending: append() writes one whole line and fsyncs
@@ -9,6 +10,7 @@
 ///   write_file    a whole file, every write checked, the close included;
 ///   replace_file  the same, written aside, fsynced and renamed over the old one: a reader finds
 ///                 the old file or the new, never a part of one.
+///   ```
 ///
 /// Errors name the file and the system's reason ("No space left on device").
 #pragma once
@@ -17,6 +19,8 @@
 
 namespace physplan::bench {
 
+/// A lock on an output folder, held while this object lives: one writer, or any number of
+/// readers (an advisory lock on the folder's lock file).
 class FolderLock {
  public:
   /// kWrite: exclusive, for the process that writes the folder (the lock file is created and
@@ -24,6 +28,7 @@ class FolderLock {
   /// lock file has no writer. Throws std::invalid_argument naming `what` ("--out results") and
   /// the holder's pid when another process holds the folder.
   enum class Mode { kWrite, kRead };
+  /// Locks `dir` in `mode` (see Mode); `what` names the folder in the message.
   FolderLock(const std::string& dir, Mode mode, const std::string& what);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;
@@ -36,6 +41,8 @@ class FolderLock {
 /// The lock file's name in a folder.
 inline constexpr const char* kLockFile = ".lock";
 
+/// results.jsonl being written: lines appended one at a time, each on disk when append()
+/// returns.
 class RecordLog {
  public:
   /// Opens (creates) `path` for appending; throws std::runtime_error naming it.

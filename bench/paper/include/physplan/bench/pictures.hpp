@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// Pictures of one benchmark run, seen from above, in the scene's colours (physics' scene_svg):
+///   ```text
 ///   draw_solution    the paper's Fig. 3: the scene, the planner's tree and the solution path;
 ///   write_animation  the paper's Fig. 2: the solution executed, the bodies being pushed, as an
 ///                    animated SVG (SMIL) that loops at real-time speed.
+///   ```
 /// Both draw a solution already re-simulated (resimulation.hpp): what is drawn is what the
 /// physics does at every propagation step, and nothing here simulates again. The tree and the
 /// path take the planner's colour (palette.hpp).
@@ -18,9 +20,12 @@
 namespace physplan::bench {
 
 /// Where the report keeps them, relative to its folder (names made safe for a file name).
+///@{
 std::string tree_picture_file(const std::string& scene, const std::string& planner);
 std::string animation_file(const std::string& scene, const std::string& planner);
+///@}
 
+/// What a picture shows besides the scene.
 struct PictureStyle {
   std::string title;   ///< drawn above the scene (escaped); empty: none
   std::string colour;  ///< the tree's and path's colour; empty: a neutral blue-grey
@@ -35,6 +40,7 @@ struct PictureStyle {
 void draw_solution(const physics::Scene& scene, const physplan::Tree* tree, const Replay* solution,
                    const std::string& file, const PictureStyle& style = {});
 
+/// What write_animation() showed.
 struct AnimationInfo {
   int steps = 0;         ///< propagation steps shown
   Real duration = 0.0;   ///< seconds of motion (the animation then holds the last frame 1 s)

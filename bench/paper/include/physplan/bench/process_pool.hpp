@@ -28,8 +28,8 @@ namespace physplan::bench {
 
 /// Thrown by ProcessPool::wait() when SIGINT or SIGTERM arrived; every child has been killed.
 struct Interrupted : std::runtime_error {
-  explicit Interrupted(int signal);
-  int signal;
+  explicit Interrupted(int signal);  ///< `signal`: SIGINT or SIGTERM
+  int signal;                        ///< the signal that arrived
 };
 
 /// How a child ended.
@@ -43,9 +43,11 @@ struct ChildEnd {
   double seconds = 0.0;     ///< from its start to its end, wall time
 };
 
+/// Child processes, one per run: started with a deadline, each with a message pipe and its
+/// stderr kept, reaped as they end; SIGINT and SIGTERM are caught while the pool lives.
 class ProcessPool {
  public:
-  static constexpr int kStderrTailLines = 12;
+  static constexpr int kStderrTailLines = 12;  ///< lines of a child's stderr kept
 
   ProcessPool();
   ~ProcessPool();  ///< kills and reaps the children still running, restores the signal mask
@@ -60,6 +62,7 @@ class ProcessPool {
              std::int64_t memory_limit_mb);
   /// Waits until at least one child has ended and returns those that have. Throws Interrupted.
   std::vector<ChildEnd> wait();
+  /// Children started and not yet returned by wait().
   std::size_t running() const { return children_.size(); }
   /// SIGKILL to every running child, then reaps them.
   void kill_all();

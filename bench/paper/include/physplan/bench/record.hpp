@@ -17,25 +17,29 @@
 
 namespace physplan::bench {
 
+/// A scene of the benchmark: its name, its file and the file's content hash.
 struct SceneRef {
   std::string name;  ///< "paper_a", or the file's stem
   std::string file;  ///< the YAML file (absolute or relative to where the benchmark started)
   std::string hash;  ///< content_hash() of the file when the benchmark started
 };
 
+/// A benchmark's configuration (config.json): what runs, with which limits, where.
 struct Config {
-  std::vector<SceneRef> scenes;
-  std::vector<std::string> planners;
-  int runs = 10;
-  double time_limit = 30.0;  ///< seconds per run
-  std::uint64_t seed = 1;    ///< the base seed
-  bool rules = true;         ///< plan with the knowledge module's rules
+  std::vector<SceneRef> scenes;       ///< --scenes
+  std::vector<std::string> planners;  ///< --planners, registry names
+  int runs = 10;                      ///< runs per scene and planner, 1..kMaxRuns
+  double time_limit = 30.0;           ///< seconds per run
+  std::uint64_t seed = 1;             ///< the base seed
+  bool rules = true;                  ///< plan with the knowledge module's rules
   /// What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
   std::map<std::string, std::string> planner_settings;
-  int workers = 2;
+  int workers = 2;  ///< runs in parallel, 1..kMaxWorkers
+  ///@{
   int shard_index = 1, shard_count = 1;  ///< --shard K/N
-  std::string out_dir = "results";
-  std::string version;  ///< physplan's version
+  ///@}
+  std::string out_dir = "results";  ///< --out: the folder written
+  std::string version;              ///< physplan's version
   /// Limits of each run's process (runner.hpp): its address space (0: none), and how far past
   /// its time limit it may run before the runner kills it.
   std::int64_t memory_limit_mb = 0;
@@ -43,58 +47,79 @@ struct Config {
 };
 
 /// The most runs per scene and planner (--runs), and the most parallel runs (--workers).
+///@{
 inline constexpr int kMaxRuns = 10000;
 inline constexpr int kMaxWorkers = 256;
+///@}
 /// The longest --time-limit accepted, in seconds (about 11.6 days).
 inline constexpr double kMaxTimeLimit = 1e6;
 
 /// The status of a run whose process ended without a record (a signal, an uncaught exception,
 /// out of memory), and of one the runner killed for overrunning its time limit by far.
+///@{
 inline constexpr const char* kCrashed = "crashed";
 inline constexpr const char* kKilled = "killed";
+///@}
 
+/// One run's record: a line of results.jsonl.
 struct RunRecord {
-  /// Identity.
-  std::string scene, planner;
-  int run = 0;
-  std::uint64_t seed = 0;
-  /// Outcome of planning.
-  std::string status;  ///< physplan::to_string(Status): exact, approximate, none, ...
-  double time = 0.0;   ///< planning time [s]
-  double goal_distance = 0.0;
+  // Identity.
+  std::string scene;       ///< the scene's name
+  std::string planner;     ///< the planner's registry name
+  int run = 0;             ///< the run's index, 0..runs-1
+  std::uint64_t seed = 0;  ///< run_seed() of the configuration's seed and the identity
+  // Outcome of planning.
+  std::string status;          ///< physplan::to_string(Status): exact, approximate, none, ...
+  double time = 0.0;           ///< planning time [s]
+  double goal_distance = 0.0;  ///< of the path's end, as the planner reported it
+  /// The planner's Counters at the end of the run.
+  ///@{
   std::int64_t iterations = 0, propagations = 0, valid_steps = 0, invalid_steps = 0;
   std::int64_t tree_size = 0;
   double propagate_seconds = 0.0, other_seconds = 0.0;
-  /// The check: the controls replayed from the start (chained), under the paper's rules.
+  ///@}
+  // The check: the controls replayed from the start (chained), under the paper's rules.
   bool replay_reaches_goal = false;  ///< under the validator the planner used
   bool rules_respected = false;      ///< no paper rule broken along the replay
   std::string broken_rule;           ///< the first rule broken, if any
   double replay_error = 0.0;         ///< max |replayed - stored| state difference
   bool success = false;              ///< exact, reaches the goal, every rule respected
   /// Metrics on the re-simulated trajectory (present when the path is non-empty).
+  ///@{
   std::optional<double> action, power, smoothness, duration, path_length;
-  int segments = 0;
-  /// Explanations: steps rejected per rule, and physics' own stops, while planning.
+  ///@}
+  int segments = 0;  ///< of the solution
+  /// Explanations: steps rejected per rule, and physics' own stops, while planning; and the
+  /// steps the rules checked.
+  ///@{
   std::map<std::string, std::int64_t> rule_rejections;
   std::map<std::string, std::int64_t> physics_stops;
   std::int64_t steps_checked = 0;
-  /// The solution, so that pictures and animations can re-simulate it.
+  ///@}
+  // The solution, so that pictures and animations can re-simulate it.
   std::vector<double> controls;  ///< segments * 2 (fx, fy)
   std::vector<int> steps;        ///< segments
   double wall_seconds = 0.0;     ///< the whole run: planning, replay, metrics
   /// Only for a run that did not finish (status kCrashed or kKilled): why ("SIGABRT (Aborted)",
   /// "out of memory: ..."), and the last lines its process wrote to stderr.
+  ///@{
   std::string failure, failure_output;
+  ///@}
+  /// Whether the run's process finished it (no failure).
   bool finished() const { return failure.empty(); }
 };
 
+/// The configuration as config.json holds it.
 nlohmann::json to_json(const Config& c);
 /// Reads a config.json; a missing or mistyped field is an error naming `file` and the field.
 Config config_from_json(const nlohmann::json& j, const std::string& file);
 /// Reads and parses `file` (config.json) the same way; a missing file is an error naming it.
 Config read_config(const std::string& file);
+/// A record as a line of results.jsonl holds it, and back.
+///@{
 nlohmann::json to_json(const RunRecord& r);
 RunRecord record_from_json(const nlohmann::json& j);
+///@}
 
 /// The fields of a record that time the run: they differ from machine to machine and from one
 /// run to the next. Every other field is the same for the same seed, however the runs are split
@@ -108,6 +133,7 @@ bool same_outcome(const RunRecord& a, const RunRecord& b);
 
 /// A run's key, for resume and merge: "scene/planner/run".
 std::string run_key(const std::string& scene, const std::string& planner, int run);
+/// The same for a record.
 inline std::string run_key(const RunRecord& r) { return run_key(r.scene, r.planner, r.run); }
 
 /// FNV-1a (64 bits) of some bytes, and a file's content hash: that of its bytes, in hex.

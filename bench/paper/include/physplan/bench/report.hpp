@@ -3,6 +3,7 @@
 /// The benchmark's report: everything physplan-bench writes into its output folder once the runs
 /// are done (or merged), from the run records alone. One file per output:
 ///
+///   ```text
 ///   summary.md          summary_markdown.hpp: per scene and overall, per planner: success rate,
 ///                       metrics with 95 % CIs, rule rejections, pairwise tests (tables.hpp);
 ///                       the same text goes to the terminal.
@@ -13,6 +14,7 @@
 ///   animation_<scene>_<planner>.svg  pictures.hpp: the first successful run, animated.
 ///   index.html          page.hpp: one page with the tables, every figure and picture.
 ///   index.md            the folder's files, one line each.
+///   ```
 ///
 /// The numbers come from summary.hpp (statistics in physplan::metrics), the planners' colours
 /// and names from palette.hpp, the scene drawing from physics' scene_svg.
@@ -28,6 +30,8 @@
 
 namespace physplan::bench {
 
+/// What write_report() needs besides the records: the OMPL logs' options, and whether to
+/// animate.
 struct ReportOptions : OmplLogOptions {  // started_at, host, planner_settings: the OMPL logs'
   bool animations = true;  ///< re-simulate one run per scene x planner (needs the scene files)
 };

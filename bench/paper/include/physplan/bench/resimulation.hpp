@@ -15,14 +15,16 @@ namespace physplan::bench {
 /// Every propagation step's full state (13 numbers per movable body, the robot first; see
 /// physics/world.hpp).
 struct Replay {
-  Real dt = 0.0;  ///< one propagation step [s]
-  int state_dimension = 0;
+  Real dt = 0.0;                 ///< one propagation step [s]
+  int state_dimension = 0;       ///< 13 per movable body, the robot included
   std::vector<Real> states;      ///< (steps() + 1) * state_dimension, the start first
   std::vector<int> segment_end;  ///< the step index at which each replayed segment ends
   int steps_requested = 0;       ///< the sum of the segments' steps
   bool complete = true;          ///< every step was valid (physics' own checks; no rules)
   std::vector<int> body_offset;  ///< per scene body: where its 13 numbers start, -1 if fixed
 
+  /// Propagation steps replayed, whether there is none, and the state after step k (0: start).
+  ///@{
   int steps() const {
     return state_dimension == 0 ? 0 : static_cast<int>(states.size()) / state_dimension - 1;
   }
@@ -31,6 +33,7 @@ struct Replay {
     return {states.data() + static_cast<std::size_t>(k) * state_dimension,
             static_cast<std::size_t>(state_dimension)};
   }
+  ///@}
 };
 
 /// Replays `controls` (fx, fy per segment) for `steps` propagation steps each, chained, from

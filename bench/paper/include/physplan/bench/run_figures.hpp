@@ -14,9 +14,11 @@
 namespace physplan::bench {
 
 /// The layout every figure shares: 800 x 420 px, the plot left, the legend right of it.
+///@{
 inline constexpr double kFigureWidth = 800.0, kFigureHeight = 420.0;
+///@}
 inline constexpr Area kFigurePlot{80.0, 56.0, 630.0, 370.0};  ///< left, bottom, right, top
-inline constexpr double kLegendX = 648.0;
+inline constexpr double kLegendX = 648.0;                     ///< the legend's left edge
 /// Whether the time limit belongs on a time axis: a run failed (it counts as the limit), or
 /// `slowest` came within a decade of it.
 bool limit_matters(const std::vector<RunRecord>& records, double slowest, double time_limit);

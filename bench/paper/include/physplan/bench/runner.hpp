@@ -19,11 +19,12 @@
 
 namespace physplan::bench {
 
+/// One run to do: which scene, planner and run index, and its seed.
 struct Job {
-  std::size_t scene = 0;  ///< index into Config::scenes
-  std::string planner;
-  int run = 0;
-  std::uint64_t seed = 0;
+  std::size_t scene = 0;   ///< index into Config::scenes
+  std::string planner;     ///< registry name
+  int run = 0;             ///< 0..runs-1
+  std::uint64_t seed = 0;  ///< run_seed() of the configuration's seed and the job
 };
 
 /// Every job of the configuration in a fixed order (scene, planner, run), then those of this
@@ -37,15 +38,16 @@ SharedEstimates shared_estimates(const Config& config, const physics::Scene& sce
 /// What the runner prepares once per scene before any run, and every run of the scene reads
 /// (in a child process: a copy, never changed back in the runner).
 struct PreparedScene {
-  physics::Scene scene;
+  physics::Scene scene;    ///< loaded and validated
   SharedEstimates shared;  ///< shared_estimates(config, scene)
 };
 /// Loads every scene of the configuration and measures its shared estimates, in the runner
 /// before any child is started; throws naming the file that cannot be loaded.
 std::vector<PreparedScene> prepare_scenes(const Config& config);
 
+/// What run_one() returns.
 struct RunOutcome {
-  RunRecord record;
+  RunRecord record;           ///< the run's record
   std::string picture_error;  ///< why the picture could not be written; empty if it was (or none)
 };
 

@@ -21,10 +21,12 @@
 
 namespace physplan::bench {
 
+/// The metrics of the tables; time_all counts a failed run at the time limit.
 enum class Metric { kTimeAll, kTime, kAction, kPower, kSmoothness, kDuration, kPathLength };
 
+/// How a metric is named, titled and compared in the report.
 struct MetricInfo {
-  Metric metric;
+  Metric metric;           ///< which
   std::string key;         ///< "time_all", "time", "action", ... (file and column names)
   std::string title;       ///< "time, all runs", "planning time", "action", ...
   std::string unit;        ///< "L" stands for the scenes' length unit, e.g. "N s L"
@@ -32,6 +34,7 @@ struct MetricInfo {
 };
 /// Every metric of the tables, in table order. Lower is better for each.
 const std::vector<MetricInfo>& metric_infos();
+/// The MetricInfo of one metric.
 const MetricInfo& metric_info(Metric metric);
 /// The metric's value in a run (time_all is capped at `time_limit`); empty when not recorded.
 std::optional<double> metric_value(const RunRecord& run, Metric metric, double time_limit);
@@ -47,28 +50,37 @@ std::vector<double> values_of(const std::vector<const RunRecord*>& runs, Metric 
 
 /// The names of a counter (RunRecord::rule_rejections or physics_stops) any record has, sorted;
 /// and one record's count of a name as text ("0" when it has none).
+///@{
 std::vector<std::string> counter_names(const std::vector<RunRecord>& records,
                                        std::map<std::string, std::int64_t> RunRecord::*counter);
 std::string counter_text(const std::map<std::string, std::int64_t>& counter,
                          const std::string& name);
+///@}
 
 /// One scene x planner (or one planner over every scene: scene == kOverall).
 struct CellSummary {
-  std::string scene, planner;
+  std::string scene;    ///< or kOverall
+  std::string planner;  ///< registry name
+  /// Runs, successes (RunRecord::success), and runs whose status was exact or approximate.
+  ///@{
   int runs = 0, successes = 0, exact = 0, approximate = 0;
+  ///@}
   metrics::Rate success;                        ///< successes / runs, Wilson 95 % CI
   std::map<Metric, metrics::Statistics> stats;  ///< time_all over all runs, others successful
   std::optional<double> outside_propagation;    ///< share of planning time not propagating
   std::int64_t steps_checked = 0;               ///< steps the rules checked
+  ///@{
   std::map<std::string, std::int64_t> rule_rejections, physics_stops;  ///< summed over runs
+  ///@}
   int first_success = -1;  ///< lowest run index that succeeded, or -1
 };
 
+/// Every cell of a benchmark's records, and the orders the report shows them in.
 struct BenchmarkSummary {
   std::vector<std::string> scenes;    ///< those with records: the config's order, then others
   std::vector<std::string> planners;  ///< likewise
   std::vector<CellSummary> cells;     ///< every scene x planner with runs, then the overall ones
-  double time_limit = 0.0;
+  double time_limit = 0.0;            ///< the configuration's, per run [s]
   /// The cell, or null if it has no runs.
   const CellSummary* find(const std::string& scene, const std::string& planner) const;
 };

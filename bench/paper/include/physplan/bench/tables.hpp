@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// The report's tables, as data: summary.md writes them as Markdown, index.html as HTML.
+///   ```text
 ///   outcome      per planner: runs, success with its Wilson CI, exact / approximate counts,
 ///                time over all runs (mean, median, CIs), the share of time outside propagation;
 ///   metrics      per metric and planner over successful runs: n, mean, median, CIs;
 ///   rules        per planner, one line: the steps each rule rejected, physics' own stops;
 ///   pairwise     per pair of planners: Fisher's exact test on success, Mann-Whitney U on every
 ///                metric, Bonferroni over the scene's tests, a one-line reading of each p < 0.05.
+///   ```
 #pragma once
 
 #include <string>
@@ -17,18 +19,24 @@
 
 namespace physplan::bench {
 
+/// Per planner on `scene`: runs, success with its interval, exact and approximate runs, and
+/// the time over all runs (mean and median with their intervals).
 Table outcome_table(const BenchmarkSummary& summary, const std::string& scene);
 /// `length_unit` replaces "L" in the units ("mm").
 Table metrics_table(const BenchmarkSummary& summary, const std::string& scene,
                     const std::string& length_unit);
+/// Per planner on `scene`: the steps the rules checked and how many each rule rejected.
 std::vector<std::string> rules_lines(const BenchmarkSummary& summary, const std::string& scene);
 
+/// The pairwise tests of one scene: the table and its readings.
 struct PairwiseTests {
   int tests = 0;                      ///< tests done (both samples non-empty)
   double threshold = 0.05;            ///< Bonferroni's: 0.05 / tests
   Table table;                        ///< empty rows: fewer than two planners ran
   std::vector<std::string> readings;  ///< "KPIECE is faster than RRT on paper_a (...)."
 };
+/// Every pair of planners on `scene`: Fisher's exact test on success and Mann-Whitney U on each
+/// metric, against a Bonferroni threshold over the scene's tests.
 PairwiseTests pairwise_tests(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
                              const std::string& scene, const std::string& length_unit);
 /// What the pairwise table's marks and columns mean, for a caption.
