@@ -2,12 +2,16 @@
 /// @file
 /// The planner interface every physplan planner implements.
 ///
+///   ```
 ///   Rrt rrt(problem, RrtSettings{});       // settings are validated here (std::invalid_argument)
 ///   PlannerResult r = rrt.solve(Budget{.max_iterations = 20000, .max_seconds = 10});
+///   ```
 ///
 /// or, to watch the tree grow (the tutorials do), call step() yourself:
 ///
+///   ```
 ///   while (rrt.step() == StepOutcome::kContinue) draw(rrt.tree());
+///   ```
 ///
 /// Planning failure is a status, never an exception, and the status is always true: kExact only
 /// if the path's final state satisfies the goal. A start that already satisfies it is solved at

@@ -3,12 +3,14 @@
 /// What every settings struct's validate() checks, in one wording: the field, its value and the
 /// range expected, e.g. "EstSettings.cells_per_axis = 0: expected a value in [1, 100000]".
 ///
+///   ```
 ///   void EstSettings::validate() const {
 ///     check_range("EstSettings.goal_bias", goal_bias, 0.0, 1.0);
 ///     check_at_least("EstSettings.goal_control_samples", goal_control_samples, 1);
 ///   }
 ///   Est::Est(const Problem& problem, const EstSettings& settings)
 ///       : Planner(problem, validated(settings).seed), ...   // checked before anything is built
+///   ```
 #pragma once
 
 #include <cstdio>

@@ -5,10 +5,12 @@
 /// that fails rejects the step, propagation ends there and the valid prefix is kept. Each rule
 /// counts the steps it rejected, and explain() says why a given step would be rejected.
 ///
+///   ```
 ///   physics::PushSystem system(scene);
 ///   knowledge::AbstractKnowledge k = knowledge::derive_abstract_knowledge(system);
 ///   knowledge::RuleSet rules = knowledge::RuleSet::paper_rules(k);
 ///   system.set_validator(&rules);   // rules must outlive the planning
+///   ```
 #pragma once
 
 #include <cstdint>

@@ -2,12 +2,16 @@
 /// @file
 /// The teaching system: a planar point mass driven by a bounded force among box obstacles.
 ///
+///   ```text
 ///   state   x = (x, y, vx, vy)          [m, m, m/s, m/s]
 ///   control u = (fx, fy)                [N], each in [-max_force, max_force]
 ///   dynamics  m * (d/dt)(vx, vy) = (fx, fy)
+///   ```
 ///
 /// A control is constant over a step of dt seconds, so each step is integrated exactly:
+///   ```text
 ///   p' = p + v dt + a dt^2 / 2,   v' = v + a dt,   a = u / m.
+///   ```
 /// A step is valid when its end state is within the bounds (the velocity bound included) and the
 /// straight chord from its start to its end misses every obstacle (the true arc deviates from the
 /// chord by at most a dt^2 / 8, a few millimetres here).

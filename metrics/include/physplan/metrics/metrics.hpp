@@ -4,6 +4,7 @@
 /// exactly on a re-simulated Trajectory. Units: forces in N, times in s, lengths in the scene's
 /// unit L (the paper's scenes use nominal millimetres; the point mass uses metres).
 ///
+///   ```text
 ///   action      A = sum_i |f_i| dt_i eps_i        [N s L]
 ///               f_i the force of segment i, dt_i its duration, eps_i the distance the robot
 ///               covers in it (arc length over the recorded steps).
@@ -20,14 +21,15 @@
 ///               Euler, one window). So S grows with the number and size of force switches and
 ///               scales as 1/dt: compare S only at one dt.
 ///   also        duration [s], robot path length [L], number of segments.
+///   ```
 #pragma once
 
 #include "physplan/metrics/trajectory.hpp"
 
 namespace physplan::metrics {
 
-/// The criteria above, each on a recorded trajectory: action [N s L], power [N L / s],
-/// smoothness [L^2 / s^5], duration [s] and the robot's path length [L].
+/// The criteria of the file comment, each on a recorded trajectory: action [N s L], power [N L /
+/// s], smoothness [L^2 / s^5], duration [s] and the robot's path length [L].
 ///@{
 Real action(const Trajectory& t);
 Real power(const Trajectory& t);

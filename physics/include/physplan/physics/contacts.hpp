@@ -25,8 +25,8 @@
 
 namespace physplan::physics {
 
-///@{
 /// Who takes part in a contact: a scene body index (0, 1, ...), the robot, or the floor.
+///@{
 inline constexpr int kRobotId = -1;
 inline constexpr int kFloorId = -2;
 ///@}

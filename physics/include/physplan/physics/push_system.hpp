@@ -5,8 +5,10 @@
 /// robot), the goal (the robot's centre in the goal disc), and the propagator over an ODE World,
 /// and hands out physplan::Problem values that refer to them.
 ///
+///   ```
 ///   physics::PushSystem system(physics::load_scene("bench/scenes/paper_a.yaml"));
 ///   physplan::Rrt rrt(system.problem(), {.goal_bias = system.scene().planning.goal_bias});
+///   ```
 ///
 /// Propagation, one propagation step at a time: write the full state into ODE, then for each ODE
 /// step (unless the planner's deadline has passed: then the propagation ends before it) apply the

@@ -10,7 +10,9 @@
 /// value outside its accepted range (a mass, a length, the ODE step, ERP and CFM, ...), a
 /// duplicate name, a body outside the state bounds, two bodies that overlap at the start, or the
 /// start or goal inside a body throws SceneError, whose message reads
+///   ```text
 ///   "bench/scenes/paper_a.yaml:42: bodies[cube3].mass: -0.5: expected a mass in [0.001, 1000] kg"
+///   ```
 /// Nothing is ever silently defaulted because of a typo.
 ///
 /// The loader's source is split by what it does: scene_reader.cpp (typed YAML values, errors with

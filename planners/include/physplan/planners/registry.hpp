@@ -3,7 +3,9 @@
 /// The planner registry: make a planner from its name and its settings written as text, so that
 /// command lines, scene files and coursework can choose planners without recompiling.
 ///
+///   ```
 ///   auto planner = make_planner("rrt", problem, {{"goal_bias", "0.1"}, {"seed", "7"}});
+///   ```
 ///
 /// Unknown names and unknown or malformed settings throw std::invalid_argument naming them and
 /// listing what is known. A user's own planner is added with register_planner().

@@ -3,9 +3,11 @@
 /// SyCLoP's discrete layer, part 2: what the high level knows of the tree and the lead it computes
 /// from that. Per region: cov (coverage cells holding a node), sel (times selected). Per directed
 /// edge (r_i, r_j): conn (cells of r_j the tree entered from r_i), sel_ij (leads including it):
+///   ```text
 ///   region weight  w_i    = freeVol_i^4 / ((1 + cov_i) * (1 + sel_i^2))     (region selection)
 ///   alpha_i               = 1 / ((1 + cov_i) * freeVol_i^4)
 ///   edge cost      a_ij   = (1 + sel_ij^2) / (1 + conn_ij^2) * alpha_i * alpha_j      (the lead)
+///   ```
 ///
 /// sel_ij counts leads, crossed or not (Plaku, Kavraki and Vardi 2010, section IV): a lead followed
 /// without conn growing grows dear (OMPL counts crossings once an edge is crossed, so a crossed
