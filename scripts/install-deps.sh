@@ -11,6 +11,8 @@
 #   bash scripts/install-deps.sh --with-fuzz   # also clang and libFuzzer, for the fuzz preset
 #   bash scripts/install-deps.sh --with-ccache # also ccache, which .ci/run uses so that the fresh
 #                                              # copy of the documentation test compiles once
+#   bash scripts/install-deps.sh --with-docs   # also Doxygen (~19 MB), for the API reference
+#                                              # (cmake --build --preset release --target docs)
 set -euo pipefail
 
 packages=(
@@ -28,8 +30,9 @@ for option in "$@"; do
     --with-ompl) packages+=(ompl-demos sqlite3) ;;   # ompl_benchmark_statistics (tests/bench checks our logs with it)
     --with-browser) packages+=(chromium) ;;  # tests/bench: the report page in headless Chromium
     --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;  # physics/fuzz (cmake --preset fuzz)
-    --with-ccache) packages+=(ccache) ;;  # .ci/run: stage 5's fresh build reuses stage 1's objects
-    *) echo "install-deps: unknown option '$option'; expected --with-ompl, --with-browser, --with-fuzz or --with-ccache" >&2; exit 2 ;;
+    --with-ccache) packages+=(ccache) ;;  # .ci/run: stage 6's fresh build reuses stage 1's objects
+    --with-docs) packages+=(doxygen) ;;   # the docs target: the API reference from the public headers
+    *) echo "install-deps: unknown option '$option'; expected --with-ompl, --with-browser, --with-fuzz, --with-ccache or --with-docs" >&2; exit 2 ;;
   esac
 done
 
