@@ -44,7 +44,8 @@ struct ChildEnd {
 };
 
 /// Child processes, one per run: started with a deadline, each with a message pipe and its
-/// stderr kept, reaped as they end; SIGINT and SIGTERM are caught while the pool lives.
+/// stderr kept, reaped as they end. While the pool lives, SIGINT and SIGTERM make wait() throw
+/// Interrupted.
 class ProcessPool {
  public:
   static constexpr int kStderrTailLines = 12;  ///< lines of a child's stderr kept

@@ -26,7 +26,7 @@ enum class Metric { kTimeAll, kTime, kAction, kPower, kSmoothness, kDuration, kP
 
 /// How a metric is named, titled and compared in the report.
 struct MetricInfo {
-  Metric metric;           ///< which
+  Metric metric;           ///< the metric described
   std::string key;         ///< "time_all", "time", "action", ... (file and column names)
   std::string title;       ///< "time, all runs", "planning time", "action", ...
   std::string unit;        ///< "L" stands for the scenes' length unit, e.g. "N s L"

@@ -20,12 +20,14 @@
 namespace physplan::bench {
 
 /// Per planner on `scene`: runs, success with its interval, exact and approximate runs, and
-/// the time over all runs (mean and median with their intervals).
+/// the time over all runs (mean and median with their intervals), the share of time outside
+/// propagation.
 Table outcome_table(const BenchmarkSummary& summary, const std::string& scene);
 /// `length_unit` replaces "L" in the units ("mm").
 Table metrics_table(const BenchmarkSummary& summary, const std::string& scene,
                     const std::string& length_unit);
-/// Per planner on `scene`: the steps the rules checked and how many each rule rejected.
+/// Per planner on `scene`: the steps the rules checked, how many each rule rejected, and the
+/// steps physics refused.
 std::vector<std::string> rules_lines(const BenchmarkSummary& summary, const std::string& scene);
 
 /// The pairwise tests of one scene: the table and its readings.
