@@ -7,6 +7,7 @@
 #include "physplan/planners/est.hpp"
 #include "physplan/planners/kpiece.hpp"
 #include "physplan/planners/rrt.hpp"
+#include "physplan/planners/sst.hpp"
 #include "physplan/planners/syclop/syclop.hpp"
 
 namespace physplan {
@@ -112,6 +113,18 @@ std::unique_ptr<Planner> make_syclop_est(const Problem& problem, Parameters& p) 
   return make_syclop(problem, p, syclop::LowLevelKind::kEst);
 }
 
+std::unique_ptr<Planner> make_sst(const Problem& problem, Parameters& p) {
+  SstSettings s;
+  s.selection_radius = p.get_real("selection_radius", s.selection_radius);
+  s.pruning_radius = p.get_real("pruning_radius", s.pruning_radius);
+  s.objective = parse_objective(p.get_string("objective", std::string(to_string(s.objective))),
+                                "planner 'sst': setting objective");
+  s.cost_threshold = p.get_real("cost_threshold", s.cost_threshold);
+  s.dead_end_failures = p.get_int("dead_end_failures", s.dead_end_failures);
+  s.nearest = parse_nearest(p.get_string("nearest", "kdtree"));
+  return std::make_unique<Sst>(problem, finish(p, s));
+}
+
 struct Registry {
   std::mutex mutex;
   std::vector<PlannerEntry> entries;
@@ -124,6 +137,10 @@ struct Registry {
                        make_syclop_rrt});
     entries.push_back({"syclop-est", "SyCLoP with an EST low level (Plaku, Kavraki and Vardi 2010)",
                        make_syclop_est});
+    entries.push_back({"sst",
+                       "Stable Sparse RRT (Li, Littlefield and Bekris 2016), optimising an "
+                       "objective",
+                       make_sst, true});
   }
 };
 

@@ -3,6 +3,7 @@
 physplan_add_test(test_physics
   SOURCES test_scene.cpp test_scene_checks.cpp test_scene_ranges.cpp test_scene_generator.cpp
           test_free_path.cpp test_world.cpp test_push_system.cpp test_degenerate_step.cpp
+          test_sleep.cpp
   LIBS physplan::physics)
 target_compile_definitions(test_physics PRIVATE
   PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
@@ -30,5 +31,13 @@ if(TARGET physplan_planners AND TARGET physplan_knowledge)
   physplan_add_test(test_physics_rrt_paper_c SOURCES test_rrt_paper_c.cpp
                     LIBS physplan::physics physplan::planners physplan::knowledge)
   target_compile_definitions(test_physics_rrt_paper_c PRIVATE
+    PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
+endif()
+
+# SST on paper_a with the rules: its cost against the metrics of the replayed path.
+if(TARGET physplan_planners AND TARGET physplan_knowledge AND TARGET physplan_metrics)
+  physplan_add_test(test_physics_sst SOURCES test_sst_paper_a.cpp
+                    LIBS physplan::physics physplan::planners physplan::knowledge physplan::metrics)
+  target_compile_definitions(test_physics_sst PRIVATE
     PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")
 endif()

@@ -70,10 +70,13 @@ double seconds(const std::string& flag, const std::string& text) {
   return value;
 }
 
+// Every registered planner but a tutorial's own ("my-...") and the optimising ones (they use
+// the whole time limit; ask for them by name, e.g. sst).
 std::string default_planners() {
   std::string names;
   for (const std::string& name : planner_names())
-    if (name.rfind("my-", 0) != 0) names += (names.empty() ? "" : ",") + name;  // not coursework
+    if (name.rfind("my-", 0) != 0 && !planner_entry(name).optimizes)
+      names += (names.empty() ? "" : ",") + name;
   return names;
 }
 
@@ -115,7 +118,7 @@ Command parse_command_line(const std::vector<std::string>& args) {
   std::string scenes_text = "paper_a,paper_b,paper_c", planners_text = default_planners();
   std::vector<std::string> scene_files;
   std::string runs = "10", time_limit = fmt::format("{:g}", kDefaultTimeLimit), seed = "1", workers,
-              out = "results", shard = "1/1", memory_limit;
+              out = "results", shard = "1/1", memory_limit, objective;
   bool resume = false, no_rules = false;
   app.add_option("--scenes", scenes_text, "comma-separated scene names or files")
       ->capture_default_str();
@@ -138,6 +141,9 @@ Command parse_command_line(const std::vector<std::string>& args) {
   app.add_option("--memory-limit", memory_limit,
                  "address-space limit of each run's process in MB, 0 for none (default: 3/4 "
                  "of the memory shared among the workers)");
+  app.add_option("--objective", objective,
+                 "the cost optimising planners (sst) minimise: duration, path_length, action, "
+                 "smoothness or work (default: the planner's own)");
 
   CLI::App* merge = app.add_subcommand("merge", "join the results of several shards and report");
   MergeCommand merge_command;
@@ -183,6 +189,7 @@ Command parse_command_line(const std::vector<std::string>& args) {
       memory_limit.empty()
           ? default_memory_limit_mb(config.workers)
           : whole_number<std::int64_t>("--memory-limit", memory_limit, 0, std::int64_t{1} << 40);
+  config.objective = objective;
   config.version = PHYSPLAN_VERSION;
   validate(config);
   return command;

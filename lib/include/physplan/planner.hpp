@@ -16,6 +16,11 @@
 /// Planning failure is a status, never an exception, and the status is always true: kExact only
 /// if the path's final state satisfies the goal. A start that already satisfies it is solved at
 /// once, before any iteration and without setup(): kExact with the empty path (the start alone).
+///
+/// Most planners stop at their first solution. An optimising (anytime) planner such as SST keeps
+/// improving it: solved() turns true at the first solution, step() keeps returning kContinue
+/// until the planner is done (its cost threshold reached), and solve() runs the whole budget.
+/// Each time the best solution's cost falls, the planner records it (PlannerResult::improvements).
 #pragma once
 
 #include <chrono>
@@ -69,6 +74,13 @@ struct Counters {
   double other_seconds() const { return total_seconds - propagate_seconds; }
 };
 
+/// A new best solution of an optimising planner: its cost, and when it was found.
+struct CostImprovement {
+  Real cost = 0.0;              ///< under the planner's objective
+  double seconds = 0.0;         ///< planning time (Counters::total_seconds) when it was found
+  std::int64_t iterations = 0;  ///< iterations done when it was found, the finding one included
+};
+
 /// What solve() and result() return: the status, the best path so far, and the counters.
 struct PlannerResult {
   /// kExact only if the path's final state satisfies the goal.
@@ -78,11 +90,16 @@ struct PlannerResult {
   Real goal_distance = 0.0;  ///< distance of the path's final state to the goal
   /// A copy of the planner's counters.
   Counters counters;
+  /// Optimising planners: every improvement of the best solution's cost, oldest first (the last
+  /// is the cost of `path` when exact). Empty for planners that stop at their first solution.
+  std::vector<CostImprovement> improvements;
   /// Whether the path reaches the goal (status kExact).
   bool solved() const { return status == Status::kExact; }
 };
 
-/// What one step() did: kSolved once a node satisfies the goal (and ever after).
+/// What one step() did. kSolved: the planner is done (it found its solution; an optimising
+/// planner: it reached its cost threshold). kContinue: it goes on, whether or not it has found a
+/// solution yet.
 enum class StepOutcome { kContinue, kSolved };
 
 /// What Planner::best_of_controls() fills: the best try's end state x_new and its control u, and
@@ -111,9 +128,10 @@ class Planner {
 
   /// The planner's registry name ("rrt", "est", ...), as records and logs write it.
   virtual std::string_view name() const = 0;
-  /// One iteration of the algorithm. Returns kSolved once a node satisfies the goal.
+  /// One iteration of the algorithm. Returns kSolved once the planner is done: once a node
+  /// satisfies the goal, or for an optimising planner once its cost threshold is reached.
   StepOutcome step();
-  /// Iterates until solved or the budget is spent; can be called again to continue.
+  /// Iterates until done or the budget is spent; can be called again to continue.
   PlannerResult solve(const Budget& budget);
   /// The best path found so far (exact if solved).
   PlannerResult result() const;
@@ -124,12 +142,16 @@ class Planner {
   virtual const Tree* exploration_tree() const { return nullptr; }
 
   /// The problem planned on (a copy: its pointers still point into the system that owns it),
-  /// the counters so far, and whether a node satisfies the goal.
+  /// and the counters so far.
   ///@{
   const Problem& problem() const { return problem_; }
   const Counters& counters() const { return counters_; }
-  bool solved() const { return solved_; }
   ///@}
+  /// Whether an exact solution has been found (an optimising planner may still be improving it).
+  bool solved() const { return solved_; }
+  /// Optimising planners: every improvement of the best solution's cost so far, oldest first
+  /// (PlannerResult::improvements). Empty for planners that stop at their first solution.
+  const std::vector<CostImprovement>& improvements() const { return improvements_; }
   /// Sets the seed that the generator starts from now and again after every clear().
   void reseed(std::uint64_t seed);
 
@@ -137,8 +159,8 @@ class Planner {
   /// What a concrete planner implements. setup() builds the initial data structure from the
   /// start state (called lazily before the first iteration, and again after clear()).
   virtual void setup() = 0;
-  /// One iteration of the algorithm, after step()'s start checks; kSolved once a node satisfies
-  /// the goal.
+  /// One iteration of the algorithm, after step()'s start checks; kSolved once the planner is
+  /// done (as step() says).
   virtual StepOutcome iterate() = 0;
   virtual void reset() = 0;  ///< drop the data structure
   /// The path to the best node so far and its goal distance.
@@ -148,6 +170,9 @@ class Planner {
   /// propagator solve()'s deadline.
   int propagate(StateView from, ControlView u, int steps, MutableStateView to,
                 MutableStateView trajectory = {});
+  /// Whether solve()'s deadline cut a propagation short (then the steps it did not take were not
+  /// invalid; solve() ends after this iteration).
+  bool deadline_cut() const { return deadline_.cut(); }
   /// A random number of propagation steps in [min_control_steps, max_control_steps].
   int sample_steps() {
     return static_cast<int>(
@@ -174,8 +199,13 @@ class Planner {
     }
     return best_steps;
   }
-  /// Records that a node satisfies the goal (best_path() must then end in it).
+  /// Records that a node satisfies the goal (best_path() must then end in it). For an
+  /// optimising planner: an exact solution exists, and iterate() goes on improving it
+  /// (returning kContinue). Returning kSolved from iterate() marks it solved and done.
   void mark_solved() { solved_ = true; }
+  /// For an optimising planner: the best solution's cost fell to `cost` in this iteration.
+  /// Records it with the planning time now (one clock read).
+  void record_improvement(Real cost);
 
   /// The problem, the planner's generator and its counters, for the concrete planner to use.
   ///@{
@@ -191,7 +221,10 @@ class Planner {
   bool start_valid_ = true;
   bool start_in_goal_ = false;  ///< solved before planning: the path is the start alone
   bool solved_ = false;
+  bool done_ = false;
   std::uint64_t seed_;
+  std::vector<CostImprovement> improvements_;
+  std::chrono::steady_clock::time_point step_began_;  ///< the start of the current step
   Deadline deadline_;  ///< solve()'s, while it runs; none otherwise (step() alone has no deadline)
 };
 

@@ -3,6 +3,9 @@
 /// The planner's tree as flat arrays: node i has a state, the control and number of steps that
 /// reached it from its parent, and the parent's index (kNoIndex for the root). No node objects,
 /// no pointers: a tree of 100k states of 70 numbers is one vector of 7M doubles.
+///
+/// A planner that prunes (SST) removes leaves with remove(); a removed node's slot keeps no
+/// parent (kNoIndex, like the root at slot 0) until add() reuses it, so ids stay below size().
 #pragma once
 
 #include <vector>
@@ -26,16 +29,26 @@ class Tree {
 
   /// Adds the root (node 0, no control); the tree must be empty. Returns its index.
   Index add_root(StateView x);
-  /// Adds a node reached from `parent` by control `u` over `steps` steps; returns its index.
+  /// Adds a node reached from `parent` by control `u` over `steps` steps. Returns the new node's
+  /// id: a removed node's slot if there is one (the last removed), else size().
   Index add(Index parent, StateView x, ControlView u, int steps);
+  /// Removes node i, which must be a leaf (the Tree keeps no child lists: the caller knows) and
+  /// not the root. Throws std::invalid_argument for the root or a node already removed.
+  void remove(Index i);
   /// Removes every node, keeping the memory.
   void clear();
   /// Makes room for `nodes` nodes.
   void reserve(Index nodes);
 
-  /// Nodes, and the dimensions of a state and of a control.
+  /// Slots: every node id is below size(); node_count() of them hold nodes, the others were
+  /// removed (removed(i)).
   ///@{
   Index size() const { return static_cast<Index>(parents_.size()); }
+  Index node_count() const { return size() - static_cast<Index>(free_.size()); }
+  bool removed(Index i) const { return i != 0 && parents_[i] == kNoIndex; }
+  ///@}
+  /// The dimensions of a state and of a control.
+  ///@{
   int state_dimension() const { return state_dim_; }
   int control_dimension() const { return control_dim_; }
   ///@}
@@ -72,6 +85,7 @@ class Tree {
   std::vector<Real> controls_;
   std::vector<int> steps_;
   std::vector<Index> parents_;
+  std::vector<Index> free_;  ///< removed slots, reused last removed first
 };
 
 }  // namespace physplan

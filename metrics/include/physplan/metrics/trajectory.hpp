@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "physplan/control_path.hpp"
+#include "physplan/cost.hpp"
 #include "physplan/problem.hpp"
+#include "physplan/replay.hpp"
 
 namespace physplan::metrics {
 
@@ -31,17 +33,16 @@ struct Trajectory {
   ///@}
 };
 
-/// Where the robot's position and force live: state coordinates of x and y, control axes of
-/// fx and fy. The defaults fit both the point mass and the push world (robot first).
-struct RobotLayout {
-  int x = 0;   ///< the state coordinate of the robot's x
-  int y = 1;   ///< ... of its y
-  int fx = 0;  ///< the control axis of the force's x
-  int fy = 1;  ///< ... of its y
-};
+/// Where the robot's position and force live (lib's physplan::RobotLayout, shared with the
+/// planners' costs): the defaults fit both the point mass and the push world (robot first).
+using physplan::RobotLayout;
 
 /// Replays `path` from its first state under `problem`'s propagator (segments chained, as the
-/// robot would execute them) and records every step.
+/// robot would execute them) and records every step: trajectory(path, execute(...)).
 Trajectory record(const Problem& problem, const ControlPath& path, RobotLayout layout = {});
+
+/// The same from an execution of `path` already made (e.g. by the replay that checked it), so
+/// the path is not propagated again.
+Trajectory trajectory(const ControlPath& path, const Execution& executed, RobotLayout layout = {});
 
 }  // namespace physplan::metrics

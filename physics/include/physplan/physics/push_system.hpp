@@ -106,6 +106,7 @@ class PushPropagator final : public Propagator {
 
  private:
   bool robot_touches_fixed() const;
+  bool slots_within_bounds(StateView x, std::span<const int> slots) const;
 
   World world_;
   const StateSpace& space_;
@@ -113,6 +114,7 @@ class PushPropagator final : public Propagator {
   Real step_size_;
   std::vector<char> is_fixed_;                ///< per scene body
   std::array<std::vector<Real>, 2> scratch_;  ///< states after a step, taking turns (no trajectory)
+  std::array<std::vector<int>, 2> moved_;     ///< the slots each scratch state's step moved
   StopReason last_stop_ = StopReason::kNone;
   std::array<std::int64_t, kCountedStopReasons> stops_{};
 };
@@ -138,7 +140,8 @@ class PushSystem {
   /// The scene's initial state (everything at rest at its pose), canonical.
   const std::vector<Real>& start() const { return start_; }
 
-  /// Start, goal, spaces, propagator; control durations from the scene's planning defaults.
+  /// Start, goal, spaces, propagator; control durations from the scene's planning defaults;
+  /// as surroundings the (x, y) of every movable body.
   Problem problem();
 
   /// Where a body's 13 numbers start in a state, or -1 for a fixed body. The robot is at 0.
@@ -153,6 +156,8 @@ class PushSystem {
   BallGoal goal_;
   std::unique_ptr<PushPropagator> propagator_;
   std::vector<Real> start_;
+  /// Problem::surroundings: every movable body's (x, y); null without movable bodies.
+  std::unique_ptr<CoordinateProjection> surroundings_;
 };
 
 }  // namespace physplan::physics

@@ -111,6 +111,9 @@ struct PlannerEntry {
   std::string description;  ///< one line
   /// Makes the planner from a problem and its settings.
   PlannerFactory make;
+  /// An optimising (anytime) planner: it takes the setting "objective" (physplan/cost.hpp) and
+  /// improves its solution until the budget ends, instead of stopping at the first.
+  bool optimizes = false;
 };
 
 /// Adds a planner; throws if the name is taken.

@@ -34,6 +34,8 @@ struct Config {
   bool rules = true;                  ///< plan with the knowledge module's rules
   /// What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
   std::map<std::string, std::string> planner_settings;
+  /// --objective: the cost optimising planners (sst) minimise, given to them alone; empty: theirs.
+  std::string objective;
   int workers = 2;  ///< runs in parallel, 1..kMaxWorkers
   ///@{
   int shard_index = 1, shard_count = 1;  ///< --shard K/N
@@ -136,8 +138,7 @@ std::string run_key(const std::string& scene, const std::string& planner, int ru
 /// The same for a record.
 inline std::string run_key(const RunRecord& r) { return run_key(r.scene, r.planner, r.run); }
 
-/// FNV-1a (64 bits) of some bytes, and a file's content hash: that of its bytes, in hex.
-std::uint64_t fnv1a64(std::string_view bytes);
+/// A file's content hash: physplan::fnv1a (hash.hpp) of its bytes, in hex.
 std::string content_hash(const std::string& file);  ///< throws std::invalid_argument naming it
 
 /// The seed of one run: a hash of the base seed and the run's identity (SplitMix64 over FNV-1a).
