@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The runner (runner.hpp). Sections: one run in a child process, the benchmark, merge. The
+// The runner (runner.hpp). Sections: one run in a worker process, the benchmark, merge. The
 // configuration and its jobs are jobs.cpp; one run is run_one.cpp.
 #include "physplan/bench/runner.hpp"
 
@@ -29,41 +29,33 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 // ---------------------------------------------------------------------------------------------
-// One run in a child process
+// One run in a worker process
 //
-// The child sends one message: "R" and {"record": ..., "picture_error": ...} when the run
-// finished, or "E" and a reason when it threw. Any other end (a signal, a message cut short, no
-// message) is read from how the process ended.
+// A worker answers each run with one message: "R" and {"record": ..., "picture_error": ...}
+// when the run finished, or "E" and a reason when it threw. Any other end (a signal, a message
+// cut short, no message) is read from how the worker ended.
 
 namespace {
 
-void send(int fd, const std::string& message) {
-  std::size_t done = 0;
-  while (done < message.size()) {
-    const ssize_t n = ::write(fd, message.data() + done, message.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("cannot send the run's record to the runner");
-    done += static_cast<std::size_t>(n);
-  }
-}
-
-void child_run(const Config& config, const PreparedScene& scene, const Job& job,
-               const std::string& picture, int fd) {
-  std::string message;
+// In a worker: the run and its answer. A run that threw leaves its worker to be replaced: the
+// exception may have left the process (ODE's state, the heap) half-changed for the next run.
+Answer answer_of_run(const Config& config, const PreparedScene& scene, const Job& job,
+                     const std::string& picture) {
   try {
     const RunOutcome o = run_one(config, scene, job, picture);
-    message =
-        "R" +
-        nlohmann::json{{"record", to_json(o.record)}, {"picture_error", o.picture_error}}.dump();
+    return {.message = "R" + nlohmann::json{{"record", to_json(o.record)},
+                                            {"picture_error", o.picture_error}}
+                                 .dump()};
   } catch (const std::bad_alloc& e) {
-    message = std::string("Eout of memory (") + e.what() + ")" +
-              (config.memory_limit_mb > 0
-                   ? " with --memory-limit " + std::to_string(config.memory_limit_mb) + " MB"
-                   : std::string());
+    return {
+        .message = std::string("Eout of memory (") + e.what() + ")" +
+                   (config.memory_limit_mb > 0
+                        ? " with --memory-limit " + std::to_string(config.memory_limit_mb) + " MB"
+                        : std::string()),
+        .replace_worker = true};
   } catch (const std::exception& e) {
-    message = std::string("Eexception: ") + e.what();
+    return {.message = std::string("Eexception: ") + e.what(), .replace_worker = true};
   }
-  send(fd, message);
 }
 
 std::string seconds_text(double seconds) { return fmt::format("{:g}", seconds); }
@@ -71,8 +63,8 @@ std::string seconds_text(double seconds) { return fmt::format("{:g}", seconds); 
 // The seconds after which the runner kills a run that is still going.
 double kill_after(const Config& config) { return 2.0 * config.time_limit + config.kill_margin; }
 
-// The record of a job from how its process ended; `picture_error` gets the picture's problem.
-RunRecord record_of(const Config& config, const Job& job, const ChildEnd& end,
+// The record of a job from its worker's answer or end; `picture_error` gets the picture's problem.
+RunRecord record_of(const Config& config, const Job& job, const JobEnd& end,
                     std::string& picture_error) {
   RunRecord failed;
   failed.scene = config.scenes[job.scene].name;
@@ -89,7 +81,7 @@ RunRecord record_of(const Config& config, const Job& job, const ChildEnd& end,
                      seconds_text(config.kill_margin) + " s)";
     return failed;
   }
-  if (end.clean && end.message.starts_with("R")) {
+  if (end.answered && end.message.starts_with("R")) {
     const nlohmann::json j = nlohmann::json::parse(end.message.substr(1), nullptr, false);
     if (!j.is_discarded()) try {
         picture_error = j.at("picture_error").get<std::string>();
@@ -99,12 +91,12 @@ RunRecord record_of(const Config& config, const Job& job, const ChildEnd& end,
     failed.failure = "sent a malformed record";
     return failed;
   }
-  if (end.message.starts_with("E"))
+  if (end.answered && end.message.starts_with("E"))
     failed.failure = end.message.substr(1);
-  else if (!end.clean)
-    failed.failure = "its process ended by " + end.how;
+  else if (end.answered)
+    failed.failure = "sent a malformed record";
   else
-    failed.failure = "its process ended without sending a record";
+    failed.failure = "its process ended by " + end.how;
   return failed;
 }
 
@@ -280,23 +272,24 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
 
   RecordLog log(results.string());
   Progress bar(progress, static_cast<int>(todo.size()));
+  // What a worker does with job i; it sees `scenes` and `todo` as they are now.
+  const auto work = [&](std::size_t i) {
+    const Job& job = todo[i];
+    const std::string picture =
+        job.run == 0 && can_draw
+            ? (out / tree_picture_file(config.scenes[job.scene].name, job.planner)).string()
+            : "";
+    return answer_of_run(config, scenes[job.scene], job, picture);
+  };
   {
-    ProcessPool pool;  // from here on, Ctrl-C is read between steps (Interrupted)
+    // From here on, Ctrl-C is read between steps (Interrupted).
+    ProcessPool pool(work, config.workers, config.memory_limit_mb);
     std::size_t next = 0;
-    while (next < todo.size() || pool.running() > 0) {
-      for (; next < todo.size() && pool.running() < static_cast<std::size_t>(config.workers);
-           ++next) {
-        const Job& job = todo[next];
-        const std::string picture =
-            job.run == 0 && can_draw
-                ? (out / tree_picture_file(config.scenes[job.scene].name, job.planner)).string()
-                : "";
-        pool.start(
-            next, [&, picture](int fd) { child_run(config, scenes[job.scene], job, picture, fd); },
-            kill_after(config), config.memory_limit_mb);
-      }
-      for (ChildEnd& end : pool.wait()) {
-        const Job& job = todo[end.id];
+    while (next < todo.size() || pool.busy() > 0) {
+      for (; next < todo.size() && pool.busy() < pool.workers(); ++next)
+        pool.start(next, kill_after(config));
+      for (const JobEnd& end : pool.wait()) {
+        const Job& job = todo[end.job];
         std::string picture_error;
         const RunRecord r = record_of(config, job, end, picture_error);
         log.append(to_json(r).dump());  // on disk before anything else; throws: stop at once

@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Runs pieces of work in child processes, a few at a time, so that one that faults (an ODE
-// assertion's abort, a signal, an uncaught exception, running out of memory) ends only its own
-// process. The parent forks each child from a single thread and is the only process that
-// writes results; a child sends back one message through a pipe and exits. Its stderr goes
-// through another pipe, whose last lines are kept to say why it died.
+// Runs jobs in a few long-lived worker processes, so that a job that faults (an ODE assertion's
+// abort, a signal, an uncaught exception, running out of memory) ends only its own worker. The
+// parent forks each worker from a single thread, when a job needs one: after a setup that every
+// job reads (a worker sees the parent's memory as it was then), and again for the next job after
+// a worker died or was killed. A worker waits for a job (its number, over a socket), does it,
+// answers with one framed message (its length, then its bytes), and waits for the next; the
+// parent is the only process that writes results. A worker's stderr goes through a pipe, whose
+// last lines are kept to say why a job failed. A job must not depend on the jobs its worker did
+// before it: the work function starts every job from the state of that setup.
 //
 // While a pool lives, SIGINT, SIGTERM and SIGCHLD are blocked in the calling thread and read
 // from a signalfd: Ctrl-C stops the runner between two of its steps, never in the middle of a
-// write. Children run in their own process group (a terminal's Ctrl-C reaches the runner only,
+// write. Workers run in their own process group (a terminal's Ctrl-C reaches the runner only,
 // which then kills them), die with the runner (PR_SET_PDEATHSIG), and may get an address-space
-// limit (RLIMIT_AS; never under AddressSanitizer, whose shadow memory needs terabytes of it).
-// Linux only (signalfd, prctl).
+// limit (RLIMIT_AS, for a worker's whole life, every job it does; never under
+// AddressSanitizer, whose shadow memory needs terabytes of it). Linux only (signalfd, prctl).
 #pragma once
 
 #include <signal.h>
@@ -25,57 +29,75 @@
 
 namespace physplan::bench {
 
-// Thrown by ProcessPool::wait() when SIGINT or SIGTERM arrived; every child has been killed.
+// Thrown by ProcessPool::wait() when SIGINT or SIGTERM arrived; every worker has been killed.
 struct Interrupted : std::runtime_error {
   explicit Interrupted(int signal);
   int signal;
 };
 
-// How a child ended.
-struct ChildEnd {
-  std::size_t id = 0;       // as given to start()
-  std::string message;      // what it wrote to its message pipe
-  std::string stderr_tail;  // the last lines it wrote to stderr (at most kStderrTailLines)
-  bool clean = false;       // exited with status 0
-  bool killed = false;      // killed by the pool, its deadline passed
-  std::string how;          // unless clean: "SIGABRT (Aborted)", "exit status 3", ...
-  double seconds = 0.0;     // from its start to its end, wall time
+// A worker's answer to one job. `replace_worker`: the worker exits after sending it and the
+// next job gets a new one (for a job that ended in a state the next one should not inherit).
+struct Answer {
+  std::string message;
+  bool replace_worker = false;
+};
+
+// How a job ended.
+struct JobEnd {
+  std::size_t job = 0;      // as given to start()
+  bool answered = false;    // its worker sent a whole answer (`message`)
+  std::string message;      // the answer; what arrived of it when the worker died
+  std::string stderr_tail;  // the last lines its worker wrote to stderr during the job
+  bool killed = false;      // its worker was killed by the pool, the job's deadline passed
+  std::string how;          // unless answered, how its worker ended: "SIGABRT (Aborted)", ...
+  double seconds = 0.0;     // from the job's start to its end, wall time
+  pid_t worker = -1;        // the worker's process id
 };
 
 class ProcessPool {
  public:
   static constexpr int kStderrTailLines = 12;
+  // What a worker does with job `job` (in the worker's process). An exception that escapes it
+  // ends the worker (exit status 1, its message on stderr).
+  using Work = std::function<Answer(std::size_t job)>;
 
-  ProcessPool();
-  ~ProcessPool();  // kills and reaps the children still running, restores the signal mask
+  // At most `workers` workers; `memory_limit_mb` > 0 limits each one's address space (only if
+  // can_limit_address_space()). No process is forked before the first start().
+  ProcessPool(Work work, int workers, std::int64_t memory_limit_mb);
+  ~ProcessPool();  // kills and reaps the workers, restores the signal mask
   ProcessPool(const ProcessPool&) = delete;
   ProcessPool& operator=(const ProcessPool&) = delete;
 
-  // Forks a child that calls work(fd) (fd: its message pipe) and exits: status 0 when work
-  // returns, 1 when it throws. The pool kills it if it still runs `kill_after` seconds later.
-  // `memory_limit_mb` > 0 limits its address space (only if can_limit_address_space()).
-  // Throws std::runtime_error if fork fails.
-  void start(std::size_t id, const std::function<void(int fd)>& work, double kill_after,
-             std::int64_t memory_limit_mb);
-  // Waits until at least one child has ended and returns those that have. Throws Interrupted.
-  std::vector<ChildEnd> wait();
-  std::size_t running() const { return children_.size(); }
-  // SIGKILL to every running child, then reaps them.
+  // Hands `job` to an idle worker, forking one if none is idle; the pool kills that worker if
+  // the job still runs `kill_after` seconds later. Requires busy() < workers. Throws
+  // std::runtime_error if fork fails.
+  void start(std::size_t job, double kill_after);
+  // Waits until at least one job has ended and returns those that have. Throws Interrupted.
+  std::vector<JobEnd> wait();
+  std::size_t busy() const;                         // jobs started and not yet ended
+  std::size_t workers() const { return workers_; }  // the most it runs at once
+  // SIGKILL to every worker, then reaps them.
   void kill_all();
 
  private:
-  struct Child {
-    std::size_t id = 0;
+  struct Worker {
     pid_t pid = -1;
-    int message_fd = -1, stderr_fd = -1;  // read ends, non-blocking; -1 once at end of file
-    std::string message, stderr_text;
+    int channel = -1;    // the parent's end of the socket: jobs out, answers in (non-blocking)
+    int stderr_fd = -1;  // the read end of its stderr (non-blocking); -1 once at end of file
+    std::string answer, stderr_text;  // received, not yet handed on
+    bool busy = false, killed = false;
+    std::size_t job = 0;
     std::chrono::steady_clock::time_point started, deadline;
-    bool killed = false;
   };
-  void read_available(Child& child);
-  ChildEnd finish(Child& child, int status);
+  Worker& fork_worker();
+  void read_available(Worker& worker);
+  JobEnd end_job(Worker& worker, int status);
+  void reap(Worker& worker, bool ended);
 
-  std::vector<Child> children_;
+  Work work_;
+  std::size_t workers_;
+  std::int64_t memory_limit_mb_;
+  std::vector<Worker> pool_;
   sigset_t old_mask_{};
   int signal_fd_ = -1;
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The benchmark runner: scenes x planners x runs, each run seeded from its identity and run in a
-// child process of its own (process_pool.hpp), at most `workers` at a time. The runner is the
+// The benchmark runner: scenes x planners x runs, each run seeded from its identity and run in
+// one of `workers` worker processes (process_pool.hpp), forked once the scenes are prepared;
+// a worker does run after run, and one that dies is replaced for the next. The runner is the
 // only writer of the output folder, which it locks; every finished run, and every run whose
 // process died, is appended to results.jsonl and fsynced at once (output_files.hpp), so that an
 // interrupted benchmark loses nothing and --resume goes on from there.
@@ -34,7 +35,8 @@ std::vector<Job> enumerate_jobs(const Config& config);
 SharedEstimates shared_estimates(const Config& config, const physics::Scene& scene);
 
 // What the runner prepares once per scene before any run, and every run of the scene reads
-// (in a child process: a copy, never changed back in the runner).
+// (in a worker process: a copy, never changed by a run, so that no run's record depends on the
+// runs its worker did before).
 struct PreparedScene {
   physics::Scene scene;
   SharedEstimates shared;  // shared_estimates(config, scene)
