@@ -8,8 +8,8 @@ target_compile_definitions(test_report PRIVATE
 
 # The runner on real runs; test-only planners that fault (fault_planners.hpp) share its binary.
 physplan_add_test(test_runner
-  SOURCES test_runner.cpp test_isolation.cpp test_refusals.cpp test_command_line_corpus.cpp
-          fault_planners.cpp
+  SOURCES test_runner.cpp test_isolation.cpp test_process_pool.cpp test_refusals.cpp
+          test_command_line_corpus.cpp fault_planners.cpp
   LIBS physplan::bench)
 target_compile_definitions(test_runner PRIVATE
   PHYSPLAN_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/runner"

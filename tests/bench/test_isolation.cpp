@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Each run in a process of its own: a run that faults (ODE's assertion, a signal, an exception,
-// out of memory) or overruns its time limit by far is recorded as that run's failure, with its
-// reason, in results.jsonl, runs.csv and summary.md, and every other run of the benchmark goes
-// on. The faults come from planners only this test executable registers (fault_planners.hpp).
+// Runs in worker processes: a run that faults (ODE's assertion, a signal, an exception, out of
+// memory) or overruns its time limit by far is recorded as that run's failure, with its reason,
+// in results.jsonl, runs.csv and summary.md; its worker is replaced, and every other run of the
+// benchmark goes on. The faults come from planners only this test executable registers
+// (fault_planners.hpp).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -118,6 +119,28 @@ TEST(Isolation, ARunFarPastItsTimeLimitIsKilled) {
             "3 s)");
   EXPECT_GE(hang.wall_seconds, 3.4);
   EXPECT_TRUE(runs.at("paper_a/rrt/0").finished());
+}
+
+// One worker: the runs after one that crashed, or one that threw, are planned by a new worker,
+// as they would be alone; the second of them by the same worker as the first, after it.
+TEST(Isolation, AWorkerThatCrashedIsReplacedAndTheRunsAfterItAreSolved) {
+  Config c = fault_config("replaced", {"test-throw", "test-segv", "syclop-est"});
+  c.workers = 1;
+  std::ostringstream progress;
+  EXPECT_EQ(run_benchmark(c, false, progress), 6);
+  const std::map<std::string, RunRecord> runs = by_key(c);
+  ASSERT_EQ(runs.size(), 6u) << progress.str();
+  const PreparedScene scene = prepare_scenes(c)[0];
+  for (int run = 0; run < 2; ++run) {
+    const std::string k = "/" + std::to_string(run);
+    EXPECT_EQ(runs.at("paper_a/test-throw" + k).status, kCrashed);
+    EXPECT_EQ(runs.at("paper_a/test-segv" + k).status, kCrashed);
+    const RunRecord& solved = runs.at("paper_a/syclop-est" + k);
+    EXPECT_TRUE(solved.success) << run_key(solved);
+    const Job job{.scene = 0, .planner = "syclop-est", .run = run, .seed = solved.seed};
+    EXPECT_EQ(without_timing(solved), without_timing(run_one(c, scene, job).record))
+        << run_key(solved) << ": the same record as a run in a process of its own";
+  }
 }
 
 }  // namespace
