@@ -136,8 +136,8 @@ Command parse_command_line(const std::vector<std::string>& args) {
   app.add_flag("--no-rules", no_rules,
                "plan with physics' own checks only (no manipulation rules)");
   app.add_option("--memory-limit", memory_limit,
-                 "address-space limit of each run's process in MB, 0 for none (default: 3/4 "
-                 "of the memory shared among the workers)");
+                 "address-space limit of each worker process (it plans run after run) in MB, "
+                 "0 for none (default: 3/4 of the memory shared among the workers)");
 
   CLI::App* merge = app.add_subcommand("merge", "join the results of several shards and report");
   MergeCommand merge_command;

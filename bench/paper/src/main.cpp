@@ -3,11 +3,11 @@
 // lists the flags).
 //
 // Every run is seeded from --seed and its identity (scene, planner, run index), planned in a
-// process of its own, appended to DIR/results.jsonl as soon as it ends, and checked by replaying
-// its controls from the start under the paper's rules. At the end DIR holds the tables, CSV,
-// OMPL logs and figures. Exit status: 0 done; 1 every run recorded, but a picture or report file
-// could not be written; 2 refused or stopped by an error (the message says which); 130
-// interrupted (SIGINT or SIGTERM; every finished run is kept for --resume).
+// worker process (one that dies takes only its run), appended to DIR/results.jsonl as soon as
+// it ends, and checked by replaying its controls from the start under the paper's rules. At the
+// end DIR holds the tables, CSV, OMPL logs and figures. Exit status: 0 done; 1 every run recorded,
+// but a picture or report file could not be written; 2 refused or stopped by an error (the message
+// says which); 130 interrupted (SIGINT or SIGTERM; every finished run is kept for --resume).
 #include "physplan/bench/main.hpp"
 
 #include <csignal>

@@ -181,8 +181,9 @@ void write_ompl_log(const Config& config, const std::string& scene,
       "solved = physplan's success: an exact solution whose controls, replayed from the start, "
       "reach the goal with every rule respected. status = what the planner reported. correct "
       "solution = the replay reaches the goal with every rule respected. solution length = the "
-      "trajectory's duration [s]. time = planning time [s]. MB per run: each run's address-space "
-      "limit (0: none). failure: why a run's process ended without a result. The seconds "
+      "trajectory's duration [s]. time = planning time [s]. MB per run: the address-space "
+      "limit of each worker process, which plans run after run (0: none). failure: why a run's "
+      "process ended without a result. The seconds "
       "spent to collect the data sum every run's wall time (runs ran in parallel).\n";
   out += "|>>>\n";
   if (const std::string cpu = cpu_info(); !cpu.empty()) out += "<<<|\n" + cpu + "|>>>\n";

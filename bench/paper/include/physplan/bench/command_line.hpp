@@ -47,7 +47,7 @@ std::vector<std::string> arguments_from_text(std::string_view text);
 // the limit, the one of OMPL's reference run, only bounds a rare slow run. --time-limit 500
 // gives the paper's.
 inline constexpr double kDefaultTimeLimit = 60.0;
-// The default address-space limit of a run's process [MB] for `workers` parallel runs: three
+// The default address-space limit of a worker process [MB] for `workers` parallel ones: three
 // quarters of the machine's memory shared among them (0, no limit, if the memory is unknown or
 // the build uses AddressSanitizer).
 std::int64_t default_memory_limit_mb(int workers);

@@ -9,7 +9,7 @@
 //     return physplan::bench::main(argc, argv);  // the flags of command_line.hpp
 //   }
 //
-// Every run is planned in a child process forked from the caller's, so what the caller
+// Every run is planned in a worker process forked from the caller's, so what the caller
 // registered before the call is what every run sees. Names starting with "my-" are left out of
 // the default --planners list: name them (--planners rrt,my-planner).
 #pragma once

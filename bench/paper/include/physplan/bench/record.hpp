@@ -35,8 +35,8 @@ struct Config {
   int shard_index = 1, shard_count = 1;  // --shard K/N
   std::string out_dir = "results";
   std::string version;  // physplan's version
-  // Limits of each run's process (runner.hpp): its address space (0: none), and how far past
-  // its time limit it may run before the runner kills it.
+  // Limits of the runs' processes (runner.hpp): a worker's address space, for all the runs it
+  // plans (0: none), and how far past its time limit a run may go before the runner kills it.
   std::int64_t memory_limit_mb = 0;
   double kill_margin = 10.0;  // seconds; killed after 2 x time_limit + kill_margin
 };
