@@ -432,6 +432,33 @@ TEST(RunsCsv, OneRowPerRunWithEveryFieldButTheControls) {
   EXPECT_EQ(lines[1].substr(0, 19), "paper_a,kpiece,0,10");
 }
 
+TEST(RunsCsv, HoldsTheBestCostItsTimeAndTheSeriesLength) {
+  TempDir dir("csv_cost");
+  std::vector<RunRecord> records = sample_records();
+  records[0].best_cost = {{12.5, 40, 0.25}, {9.0, 900, 2.5}};  // an optimising planner's series
+  write_runs_csv(records, dir.file("runs.csv"));
+  const std::vector<std::string> lines = lines_of(read(dir.file("runs.csv")));
+  auto field = [&](const std::string& line, const std::string& column) {
+    std::vector<std::string> names, values;
+    std::stringstream h(lines[0]), v(line);
+    for (std::string x; std::getline(h, x, ',');) names.push_back(x);
+    for (std::string x; std::getline(v, x, ',');) values.push_back(x);
+    const auto at = std::find(names.begin(), names.end(), column) - names.begin();
+    return static_cast<std::size_t>(at) < values.size() ? values[static_cast<std::size_t>(at)]
+                                                        : std::string("(none)");
+  };
+  EXPECT_EQ(field(lines[1], "best_cost"), "9");
+  EXPECT_EQ(field(lines[1], "best_cost_seconds"), "2.5");
+  EXPECT_EQ(field(lines[1], "best_cost_samples"), "2");
+  // EST never succeeds: no cost, no time, no samples.
+  const auto est = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.rfind("paper_a,est,", 0) == 0;
+  });
+  ASSERT_NE(est, lines.end());
+  EXPECT_EQ(field(*est, "best_cost"), "");
+  EXPECT_EQ(field(*est, "best_cost_samples"), "0");
+}
+
 // --- Figures ---------------------------------------------------------------------------------
 
 TEST(Figures, AreSvgDocumentsOnePerMetric) {
@@ -581,7 +608,9 @@ TEST(Page, ShowsTheFiguresTablesAndEscapesNamesAndDescriptions) {
   EXPECT_NE(html.find(R"(<a href="runs.csv">)"), std::string::npos);
   EXPECT_NE(html.find(R"(<a href="summary.md">)"), std::string::npos);
   EXPECT_NE(html.find(R"(<a href="tag_i__amp.log">)"), std::string::npos);
-  EXPECT_EQ(count_of(html, "<table>"), 2 * 3 + 2);  // per scene 3 tables, overall 2
+  // Per scene: outcome, metrics, pairwise tests, best cost over time and its tests; overall 2.
+  EXPECT_EQ(count_of(html, "<table>"), 2 * 5 + 2);
+  EXPECT_EQ(count_of(html, "<h3>Best cost over time</h3>"), 2);
   // The SVGs escape the name too: no raw markup in any figure or animation.
   for (const fs::directory_entry& e : fs::directory_iterator(dir.file("out")))
     if (e.path().extension() == ".svg") {

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "physplan/bench/cost_over_time.hpp"
 #include "physplan/bench/figures.hpp"
 #include "physplan/bench/format.hpp"
 #include "physplan/bench/palette.hpp"
@@ -87,6 +88,25 @@ std::string links(const BenchmarkSummary& s, const std::string& out_dir) {
   return out;
 }
 
+// The best cost over time at fixed times, and its pairwise tests (as summary.md has them).
+std::string cost_tables(const Config& config, const BenchmarkSummary& s,
+                        const std::vector<RunRecord>& records, const std::string& scene,
+                        const std::string& length_unit) {
+  std::string out = "<h3>Best cost over time</h3>\n<p class=\"note\">" +
+                    inline_code(cost_caption(config.objective)) + "</p>\n" +
+                    html(cost_table(s, records, scene, length_unit));
+  const PairwiseTests t = cost_tests(s, records, scene, length_unit);
+  if (t.table.rows.empty()) return out;
+  out += "<p class=\"note\">" + inline_code(cost_tests_caption(t, config.objective)) + "</p>\n" +
+         html(t.table);
+  if (t.readings.empty())
+    out += "<p>" +
+           esc(fmt::format("No pair of planners differs at p < 0.05 on {} in best {}.", scene,
+                           objective_info(config.objective).title)) +
+           "</p>\n";
+  return out + list(t.readings);
+}
+
 std::string tables(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
                    const std::string& scene, const std::string& length_unit, bool tests) {
   std::string out = "<h3>Outcome</h3>\n" + html(outcome_table(s, scene));
@@ -104,9 +124,10 @@ std::string tables(const BenchmarkSummary& s, const std::vector<RunRecord>& reco
   return out + list(t.readings);
 }
 
-std::string scene_section(std::size_t index, const SceneInfo* info, const BenchmarkSummary& s,
-                          const std::vector<RunRecord>& records, const std::string& scene,
-                          const std::string& length_unit, const std::string& out_dir) {
+std::string scene_section(const Config& config, std::size_t index, const SceneInfo* info,
+                          const BenchmarkSummary& s, const std::vector<RunRecord>& records,
+                          const std::string& scene, const std::string& length_unit,
+                          const std::string& out_dir) {
   std::string out = fmt::format("<section id=\"scene-{}\">\n<h2>{}</h2>\n", index + 1, esc(scene));
   if (info != nullptr && info->scene && !info->scene->description.empty())
     out += "<p class=\"description\">" + esc(info->scene->description) + "</p>\n";
@@ -114,6 +135,7 @@ std::string scene_section(std::size_t index, const SceneInfo* info, const Benchm
     out += "<p class=\"note\">scene file: " + esc(info->file) +
            (info->scene ? "" : " (could not be read: " + esc(info->error) + ")") + "</p>\n";
   out += tables(s, records, scene, length_unit, true);
+  out += cost_tables(config, s, records, scene, length_unit);
   std::string trees, animations;
   for (const std::string& planner : s.planners) {
     const std::string label = planner_label(planner);
@@ -167,8 +189,8 @@ std::string page_html(const Config& config, const BenchmarkSummary& s,
     out += figure(out_dir, "figure_" + f.key + ".svg", f.caption, f.caption);
   out += "</div>\n</section>\n";
   for (std::size_t i = 0; i < s.scenes.size(); ++i)
-    out += scene_section(i, find_scene(scenes, s.scenes[i]), s, records, s.scenes[i], length_unit,
-                         out_dir);
+    out += scene_section(config, i, find_scene(scenes, s.scenes[i]), s, records, s.scenes[i],
+                         length_unit, out_dir);
   out += "<section id=\"overall\">\n<h2>Overall (every scene's runs pooled)</h2>\n";
   out += tables(s, records, kOverall, length_unit, false) + "</section>\n";
   const std::vector<ScalingScene> scaling = scaling_scenes(s, scenes);

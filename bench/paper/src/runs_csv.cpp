@@ -53,6 +53,17 @@ void write_runs_csv(const std::vector<RunRecord>& records, const std::string& fi
       {"segments", [&](const RunRecord& r) { return integer(r.segments); }},
       {"steps_checked", [&](const RunRecord& r) { return integer(r.steps_checked); }},
       {"wall_seconds", [](const RunRecord& r) { return exact_number(r.wall_seconds); }},
+      // The best cost under config.json's "objective" that the run reached, when, and how many
+      // samples its best-cost-over-time series has; the first two empty without a solution.
+      {"best_cost",
+       [](const RunRecord& r) {
+         return r.best_cost.empty() ? std::string() : exact_number(r.best_cost.back().cost);
+       }},
+      {"best_cost_seconds",
+       [](const RunRecord& r) {
+         return r.best_cost.empty() ? std::string() : exact_number(r.best_cost.back().seconds);
+       }},
+      {"best_cost_samples", [&](const RunRecord& r) { return integer(r.best_cost.size()); }},
       {"failure", [](const RunRecord& r) { return r.failure; }},
       {"failure_output", [](const RunRecord& r) { return r.failure_output; }},
   };

@@ -33,20 +33,11 @@ std::string cost_section(const Config& config, const BenchmarkSummary& s,
                          const std::vector<RunRecord>& records, const std::string& scene,
                          const std::string& length_unit) {
   const ObjectiveInfo objective = objective_info(config.objective);
-  std::string out = fmt::format(
-      "Each run's best {} (`--objective {}`) by planning time t: an optimising planner's best "
-      "so far, another planner's one solution from the time it is found. The median is over "
-      "every run, a run without a solution by t counted as infinite (∞): it is finite once "
-      "more than half the runs have one.\n\n",
-      objective.title, config.objective);
+  std::string out = cost_caption(config.objective) + "\n\n";
   out += markdown(cost_table(s, records, scene, length_unit));
   const PairwiseTests tests = cost_tests(s, records, scene, length_unit);
   if (tests.table.rows.empty()) return out;
-  out += fmt::format(
-      "\nTwo-sided p-values of the Mann-Whitney U test on the best {} at each time (every run, "
-      "∞ where none yet; — where neither planner has a solution). `*` p < 0.05; `**` below "
-      "the Bonferroni threshold 0.05 / {} = {}.\n\n",
-      objective.title, tests.tests, p_value(tests.threshold));
+  out += "\n" + cost_tests_caption(tests, config.objective) + "\n\n";
   out += markdown(tests.table) + "\n";
   if (tests.readings.empty())
     out += fmt::format("No pair of planners differs at p < 0.05 on {} in best {}.\n", scene,

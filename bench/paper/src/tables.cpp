@@ -262,4 +262,21 @@ std::string pairwise_caption(const PairwiseTests& t) {
       t.tests, p_value(t.threshold), t.tests);
 }
 
+std::string cost_caption(const std::string& objective) {
+  return fmt::format(
+      "Each run's best {} (`--objective {}`) by planning time t: an optimising planner's best "
+      "so far, another planner's one solution from the time it is found. The median is over "
+      "every run, a run without a solution by t counted as infinite (∞): it is finite once "
+      "more than half the runs have one.",
+      objective_info(objective).title, objective);
+}
+
+std::string cost_tests_caption(const PairwiseTests& tests, const std::string& objective) {
+  return fmt::format(
+      "Two-sided p-values of the Mann-Whitney U test on the best {} at each time (every run, "
+      "∞ where none yet; — where neither planner has a solution). `*` p < 0.05; `**` below "
+      "the Bonferroni threshold 0.05 / {} = {}.",
+      objective_info(objective).title, tests.tests, p_value(tests.threshold));
+}
+
 }  // namespace physplan::bench

@@ -54,6 +54,12 @@ Table cost_table(const BenchmarkSummary& summary, const std::vector<RunRecord>& 
 /// time (infinite where a run has none yet); Bonferroni over this table's tests.
 PairwiseTests cost_tests(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
                          const std::string& scene, const std::string& length_unit);
+/// What cost_table() shows, and what cost_tests()' marks mean, for captions (`code` spans marked
+/// as in Markdown); `objective` is Config::objective.
+///@{
+std::string cost_caption(const std::string& objective);
+std::string cost_tests_caption(const PairwiseTests& tests, const std::string& objective);
+///@}
 /// A cost as the tables write it: num(), "∞" for none yet.
 std::string cost_text(double cost);
 
