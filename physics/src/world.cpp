@@ -28,7 +28,9 @@ constexpr unsigned long kQuickStepSeed = 1;
 // less than 0.1 micro-units, far below what friction stops within that step anyway.
 constexpr double kRestLinearSpeed = 1e-3;   // length units / s
 constexpr double kRestAngularSpeed = 1e-3;  // rad / s
-constexpr double kRestTilt = 1e-6;          // |qx|, |qy| of an upright body
+// A body standing on one of its caps (bottom or top face of a box or prism) has its body z axis
+// within 60 degrees of the world's: then only that cap's corners can be near the floor.
+constexpr double kCapDown = 0.5;  // |R_zz|, the cosine of the body z axis's angle to vertical
 
 // A written quaternion is normalised by ODE; outside these squared lengths (zero, denormal,
 // overflowing, NaN) ODE's normalisation fails and aborts the process.
@@ -171,6 +173,10 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
     slot_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = static_cast<int>(i + 1);
   }
   const std::size_t slots = bodies_.size();
+  cap_corners_.assign(slots, 0);  // the robot never rests
+  for (std::size_t i = 0; i < movable_bodies().size(); ++i)
+    cap_corners_[i + 1] = static_cast<int>(
+        scene_.bodies[static_cast<std::size_t>(movable_bodies()[i])].polygon.size());
   resting_.assign(slots, 0);
   frozen_.assign(slots, 0);
   freeze_queued_.assign(slots, 0);
@@ -362,15 +368,15 @@ void World::find_contacts(std::span<const int> queried) {
     for (int slot : touching_)
       if (looking_[static_cast<std::size_t>(slot)] == 0) look_at(slot);
   } while (looked_at_.size() > asked);
-  // Step 4: in slot order, the floor contacts, and which slots are still: slow, upright, on
-  // the floor, and not pressed into a wall or another body (see world.hpp).
+  // Step 4: in slot order, the floor contacts, and which slots are still: slow, standing on a
+  // cap on the floor, and not pressed into a wall or another body (see world.hpp).
   const std::size_t pair_contacts = contacts_.size();
   for (int slot : looked_at_) {
     const auto s = static_cast<std::size_t>(slot);
     const std::size_t first_floor = contacts_.size();
     contacts_gen_.collide_floor(slot, contacts_);
-    still_[s] = scene_.world.sleep_resting_bodies && slot > 0 && contacts_.size() > first_floor &&
-                        is_still(slot)
+    still_[s] = scene_.world.sleep_resting_bodies && slot > 0 &&
+                        is_still(slot, contacts_.size() - first_floor)
                     ? 1
                     : 0;
     parent_[s] = slot;
@@ -443,14 +449,18 @@ void World::find_contacts(std::span<const int> queried) {
   degenerate_ = written_degenerate_ || unsound > 0;
 }
 
-bool World::is_still(int slot) const {
+bool World::is_still(int slot, std::size_t floor_contacts) const {
   dBodyID b = bodies_[static_cast<std::size_t>(slot)];
   const dReal* v = dBodyGetLinearVel(b);
   const dReal* w = dBodyGetAngularVel(b);
-  const dReal* q = dBodyGetQuaternion(b);
   for (int k = 0; k < 3; ++k)
     if (!(std::fabs(v[k]) < kRestLinearSpeed && std::fabs(w[k]) < kRestAngularSpeed)) return false;
-  return std::fabs(q[1]) < kRestTilt && std::fabs(q[2]) < kRestTilt;
+  // Standing on a cap: every corner of the cap nearer the floor is a floor contact (below
+  // kFloorMargin), so the cap is flat on the floor to within the contacts' own tolerance, and the
+  // centre of mass (above the cap's centroid) is inside the support. A sphere only needs to touch.
+  const auto corners = static_cast<std::size_t>(cap_corners_[static_cast<std::size_t>(slot)]);
+  if (corners == 0) return floor_contacts > 0;
+  return std::fabs(dBodyGetRotation(b)[10]) > kCapDown && floor_contacts == corners;
 }
 
 StepResult World::step(Real fx, Real fy) {

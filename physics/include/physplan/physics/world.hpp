@@ -122,7 +122,9 @@ class World {
   ///
   /// Resting bodies sleep (when scene.world.sleep_resting_bodies), in groups. At a
   /// configuration, a movable body (not the robot) is *still* when it is slower than 1e-3
-  /// units/s and 1e-3 rad/s, upright, stands on the floor, and none of its contacts with a fixed
+  /// units/s and 1e-3 rad/s, stands on the floor on a cap (its body z axis within 60 degrees of
+  /// vertical, and every corner of the lower cap a floor contact, i.e. within kFloorMargin of the
+  /// floor or below it; a sphere: touches the floor), and none of its contacts with a fixed
   /// or movable body is *pressing*: deeper than 1e-3 units/s x ode_step / contact ERP, the depth
   /// that the contact's ERP would push out faster than that speed (the floor's contacts are held
   /// by gravity: they do not count). Two slots (the robot or movable bodies) *touch* when FCL finds
@@ -183,7 +185,9 @@ class World {
   void look_at(int slot);      ///< the slot, and the members of the resting group it was in
   int group_of(int slot);      ///< the union-find root of the slot's group, during find_contacts()
   int slot_of(int who) const;  ///< of a contact's participant (not the floor); -1 for a fixed body
-  bool is_still(int slot) const;  ///< slow and upright (the rest of the rule is contacts)
+  /// Slow and standing on a cap, given the slot's floor contacts (the rest of the rule is the
+  /// other contacts).
+  bool is_still(int slot, std::size_t floor_contacts) const;
   bool holds(int slot, const Real* s) const;  ///< the slot's 13 numbers are s's, bit for bit
   Real friction(int a, int b) const;
   static void set_canonical_quaternion(dBodyID body, const dReal* q);
@@ -201,6 +205,7 @@ class World {
   /// group (a cycle through the group; -1 for a slot in none).
   std::vector<char> resting_, frozen_, freeze_queued_;
   std::vector<int> group_next_;
+  std::vector<int> cap_corners_;  ///< per slot: the corners of a cap (box 4, prism n, sphere 0)
   std::vector<int> awake_, to_freeze_, moved_;  ///< see awake_slots(), step(), moved_slots()
   /// Scratch of find_contacts() and step(), per slot: looked at; still; union-find parent; of a
   /// group's root, whether all of it is still and its first resting member.
