@@ -5,6 +5,7 @@
 // rests is who rests in a world given the same state afresh; and propagation stays exact, bit
 // for bit, with bodies asleep: the same stored state and control give the same bits in a fresh
 // world, in one go or split, with or without a trajectory.
+#include <cmath>
 #include <cstring>
 #include <span>
 #include <string>
@@ -127,6 +128,63 @@ TEST(Sleep, ARestingCubeSleepsUntilTouchedAndWakesWhatItTouches) {
   ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk);
   w.read_state(x);
   EXPECT_GT(x[2 * kDim], 25.0);  // and b moved off
+}
+
+TEST(Sleep, ATiltedButStillCubeSleepsAndWakesOnContact) {
+  // Cubes settle tilted by 1e-5 or so (contacts are springs): "a" tilted about x by 4e-5 rad
+  // (qx = 2e-5), its bottom corners 4e-4 apart in height, all of them within the floor margin,
+  // sleeps; tilted ten times more about y, one bottom edge is 4e-3 above the floor, beyond the
+  // margin:
+  // not flat on the floor, it stays awake.
+  pp::World w(room_with_two_cubes());
+  std::vector<Real> start = w.initial_state();
+  auto tilt = [&](std::vector<Real> x, int k, double q) {
+    x[kDim + pp::kQuat] = std::sqrt(1.0 - q * q);
+    x[kDim + pp::kQuat + k] = q;
+    return x;
+  };
+  const std::vector<Real> lifted = tilt(start, 2, 2e-4);
+  w.write_state(lifted);
+  EXPECT_FALSE(w.resting(1));
+  EXPECT_TRUE(w.resting(2));
+  const std::vector<Real> tilted = tilt(start, 1, 2e-5);
+  w.write_state(tilted);
+  ASSERT_TRUE(w.resting(1));
+  std::vector<Real> x(start.size());
+  bool woke = false;
+  for (int i = 0; i < 60 && !woke; ++i) {
+    woke = touch(w, pp::kRobotId, 4);
+    EXPECT_EQ(w.resting(1), !woke) << "step " << i;
+    ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk) << "step " << i;
+    w.read_state(x);
+    if (!woke) {  // asleep, exactly as written, tilt included
+      EXPECT_TRUE(same_bits(&x[kDim], &tilted[kDim], kDim)) << "step " << i;
+    }
+  }
+  ASSERT_TRUE(woke);  // the robot reached it, and it woke
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk);
+  w.read_state(x);
+  EXPECT_GT(x[kDim], 0.0);  // and moved off
+}
+
+TEST(Sleep, ACubeDroppedOnACornerSettlesAndSleeps) {
+  // Dropped from 0.2 above the floor, tilted by 2e-3 rad (one edge first), "a" bounces and rocks
+  // on the floor's springs until it is still and flat: then it sleeps, however it ended tilted.
+  pp::World w(room_with_two_cubes());
+  std::vector<Real> x = w.initial_state();
+  x[kDim + pp::kPos + 2] += 0.2;
+  x[kDim + pp::kQuat] = std::sqrt(1.0 - 1e-6);
+  x[kDim + pp::kQuat + 1] = 1e-3;
+  w.write_state(x);
+  int slept_at = -1;
+  for (int i = 0; i < 300 && slept_at < 0; ++i) {
+    ASSERT_EQ(w.step(0.0, 0.0), pp::StepResult::kOk) << "step " << i;
+    if (w.resting(1)) slept_at = i;
+  }
+  ASSERT_GE(slept_at, 0) << "the dropped cube never slept";
+  w.read_state(x);
+  const dReal* v = &x[kDim + pp::kLinVel];
+  EXPECT_LT(std::fabs(v[0]) + std::fabs(v[1]) + std::fabs(v[2]), 3e-3) << "step " << slept_at;
 }
 
 TEST(Sleep, AStillGroupSleepsTogetherAndWakesTogether) {
