@@ -134,8 +134,7 @@ TEST(Sleep, ATiltedButStillCubeSleepsAndWakesOnContact) {
   // Cubes settle tilted by 1e-5 or so (contacts are springs): "a" tilted about x by 4e-5 rad
   // (qx = 2e-5), its bottom corners 4e-4 apart in height, all of them within the floor margin,
   // sleeps; tilted ten times more about y, one bottom edge is 4e-3 above the floor, beyond the
-  // margin:
-  // not flat on the floor, it stays awake.
+  // margin: not flat on the floor, it stays awake.
   pp::World w(room_with_two_cubes());
   std::vector<Real> start = w.initial_state();
   auto tilt = [&](std::vector<Real> x, int k, double q) {
