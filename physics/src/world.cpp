@@ -6,6 +6,7 @@
 #include "physplan/angles.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -141,16 +142,17 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   dWorldSetContactSurfaceLayer(world_, 0.0);
   contact_group_ = dJointGroupCreate(0);
 
-  // Slot 0: the robot. Then the movable bodies in scene order.
-  dBodyID robot = dBodyCreate(world_);
+  // Slot 0: the robot. Then the movable bodies in scene order: created in slot order, so ODE
+  // lists them in descending slot order (it puts a new body first), the order park() and
+  // reorder_bodies() keep.
   dMass m;
   dMassSetSphereTotal(&m, scene_.robot.mass, scene_.robot.radius);
-  dBodySetMass(robot, &m);
-  bodies_.push_back(robot);
-  for (int index : contacts_gen_.movable_bodies()) {
+  masses_.push_back(m);
+  for (int index : contacts_gen_.movable_bodies())
+    masses_.push_back(body_mass(scene_.bodies[static_cast<std::size_t>(index)]));
+  for (const dMass& mass : masses_) {
     dBodyID b = dBodyCreate(world_);
-    const dMass bm = body_mass(scene_.bodies[static_cast<std::size_t>(index)]);
-    dBodySetMass(b, &bm);
+    dBodySetMass(b, &mass);
     bodies_.push_back(b);
   }
 
@@ -166,13 +168,12 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b) mu_[a * n + b] = scene_.friction(material(a), material(b));
 
-  body_of_scene_body_.assign(scene_.bodies.size(), nullptr);
   slot_of_scene_body_.assign(scene_.bodies.size(), -1);
-  for (std::size_t i = 0; i < movable_bodies().size(); ++i) {
-    body_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = bodies_[i + 1];
+  for (std::size_t i = 0; i < movable_bodies().size(); ++i)
     slot_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = static_cast<int>(i + 1);
-  }
   const std::size_t slots = bodies_.size();
+  parked_.assign(slots * kBodyStateSize, 0.0);
+  reorder_from_ = slot_count();  // in order
   cap_corners_.assign(slots, 0);  // the robot never rests
   for (std::size_t i = 0; i < movable_bodies().size(); ++i)
     cap_corners_[i + 1] = static_cast<int>(
@@ -236,6 +237,9 @@ bool World::holds(int slot, const Real* s) const {
   // The bits, not the values (-0.0 != 0.0, and a NaN never equals itself).
   // NOLINTBEGIN(bugprone-suspicious-memory-comparison)
   const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+  if (b == nullptr)
+    return std::memcmp(s, &parked_[kBodyStateSize * static_cast<std::size_t>(slot)],
+                       kBodyStateSize * sizeof(Real)) == 0;
   return std::memcmp(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real)) == 0 &&
          std::memcmp(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real)) == 0 &&
          std::memcmp(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real)) == 0 &&
@@ -258,6 +262,7 @@ void World::write_state(StateView x) {
       written_degenerate_ = true;
     }
     if (holds(static_cast<int>(slot), s)) continue;
+    if (bodies_[slot] == nullptr) unpark(static_cast<int>(slot));
     dBodyID b = bodies_[slot];
     dBodySetPosition(b, s[kPos], s[kPos + 1], s[kPos + 2]);
     set_canonical_quaternion(b, s + kQuat);
@@ -265,7 +270,6 @@ void World::write_state(StateView x) {
     dBodySetAngularVel(b, s[kAngVel], s[kAngVel + 1], s[kAngVel + 2]);
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
-    dBodyEnable(b);
     frozen_[slot] = 0;
     resting_[slot] = 0;
     written_.push_back(static_cast<int>(slot));
@@ -279,26 +283,69 @@ void World::write_state(StateView x) {
   find_contacts(queried_);
 }
 
-void World::read_state(MutableStateView x) const {
-  for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
-    Real* s = x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot;
-    const dBodyID b = bodies_[slot];
-    std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
-    std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
-    std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
-    std::memcpy(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
+void World::read_body(int slot, Real* s) const {
+  const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+  if (b == nullptr) {
+    std::memcpy(s, &parked_[kBodyStateSize * static_cast<std::size_t>(slot)],
+                kBodyStateSize * sizeof(Real));
+    return;
   }
+  std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
+  std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
+  std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
+  std::memcpy(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
+}
+
+void World::read_state(MutableStateView x) const {
+  for (int slot = 0; slot < slot_count(); ++slot)
+    read_body(slot, x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot);
 }
 
 void World::read_slots(std::span<const int> slots, MutableStateView x) const {
-  for (int slot : slots) {
-    Real* s = x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot;
-    const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
-    std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
-    std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
-    std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
-    std::memcpy(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
+  for (int slot : slots)
+    read_body(slot, x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot);
+}
+
+void World::park(int slot) {
+  // Its 13 numbers (velocities exactly zero) kept here; the ODE body destroyed, which leaves the
+  // others in ODE's list in their order.
+  const auto s = static_cast<std::size_t>(slot);
+  Real* kept = &parked_[kBodyStateSize * s];
+  read_body(slot, kept);
+  std::fill(kept + kLinVel, kept + kBodyStateSize, 0.0);
+  dBodyDestroy(bodies_[s]);
+  bodies_[s] = nullptr;
+}
+
+void World::create_body(int slot, const Real* s) {
+  dBodyID b = dBodyCreate(world_);  // first in ODE's list
+  dBodySetMass(b, &masses_[static_cast<std::size_t>(slot)]);
+  dBodySetPosition(b, s[kPos], s[kPos + 1], s[kPos + 2]);
+  set_canonical_quaternion(b, s + kQuat);  // canonical already: the same quaternion and rotation
+  dBodySetLinearVel(b, s[kLinVel], s[kLinVel + 1], s[kLinVel + 2]);
+  dBodySetAngularVel(b, s[kAngVel], s[kAngVel + 1], s[kAngVel + 2]);
+  bodies_[static_cast<std::size_t>(slot)] = b;
+}
+
+void World::unpark(int slot) {
+  create_body(slot, &parked_[kBodyStateSize * static_cast<std::size_t>(slot)]);
+  reorder_from_ = std::min(reorder_from_, slot);
+}
+
+void World::reorder_bodies() {
+  // The bodies created since the last step went first in ODE's list: every live body from the
+  // lowest of them on is made again, in ascending slot order, behind which the others stay as
+  // they were (descending). The same numbers, zero forces (nothing has added any yet this step).
+  if (reorder_from_ >= slot_count()) return;
+  std::array<Real, kBodyStateSize> s{};
+  for (int slot = reorder_from_; slot < slot_count(); ++slot) {
+    dBodyID& b = bodies_[static_cast<std::size_t>(slot)];
+    if (b == nullptr) continue;
+    read_body(slot, s.data());
+    dBodyDestroy(b);
+    create_body(slot, s.data());
   }
+  reorder_from_ = slot_count();
 }
 
 Real World::friction(int a, int b) const {
@@ -433,7 +480,7 @@ void World::find_contacts(std::span<const int> queried) {
     next_awake_.push_back(slot);
     if (frozen_[s] != 0) {  // woken: ODE integrates it again from the next step
       frozen_[s] = 0;
-      dBodyEnable(bodies_[s]);
+      unpark(slot);
     }
   }
   // Step 7: a resting body's contacts do not act (it sits the step out): not listed.
@@ -450,9 +497,11 @@ void World::find_contacts(std::span<const int> queried) {
 }
 
 bool World::is_still(int slot, std::size_t floor_contacts) const {
-  dBodyID b = bodies_[static_cast<std::size_t>(slot)];
-  const dReal* v = dBodyGetLinearVel(b);
-  const dReal* w = dBodyGetAngularVel(b);
+  std::array<Real, kBodyStateSize> x{};
+  read_body(slot, x.data());
+  const Real* v = &x[kLinVel];
+  const Real* w = &x[kAngVel];
+  const Real* q = &x[kQuat];
   for (int k = 0; k < 3; ++k)
     if (!(std::fabs(v[k]) < kRestLinearSpeed && std::fabs(w[k]) < kRestAngularSpeed)) return false;
   // Standing on a cap: every corner of the cap nearer the floor is a floor contact (below
@@ -460,7 +509,8 @@ bool World::is_still(int slot, std::size_t floor_contacts) const {
   // centre of mass (above the cap's centroid) is inside the support. A sphere only needs to touch.
   const auto corners = static_cast<std::size_t>(cap_corners_[static_cast<std::size_t>(slot)]);
   if (corners == 0) return floor_contacts > 0;
-  return std::fabs(dBodyGetRotation(b)[10]) > kCapDown && floor_contacts == corners;
+  const Real r_zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);  // of the rotation matrix
+  return std::fabs(r_zz) > kCapDown && floor_contacts == corners;
 }
 
 StepResult World::step(Real fx, Real fy) {
@@ -474,9 +524,7 @@ StepResult World::step(Real fx, Real fy) {
     const auto s = static_cast<std::size_t>(slot);
     freeze_queued_[s] = 0;
     if (resting_[s] == 0 || frozen_[s] != 0) continue;
-    dBodySetLinearVel(bodies_[s], 0, 0, 0);
-    dBodySetAngularVel(bodies_[s], 0, 0, 0);
-    dBodyDisable(bodies_[s]);
+    park(slot);
     frozen_[s] = 1;
     moved_.push_back(slot);
   }
@@ -485,8 +533,10 @@ StepResult World::step(Real fx, Real fy) {
   // Step 2: one contact joint per contact, alive for this step only. ODE's normal points into
   // the first body (moving body 1 along it separates the pair): ours points from a to b, so it
   // is negated.
+  reorder_bodies();  // ODE's list in descending slot order, as if nothing had ever slept
   auto body_of = [&](int who) -> dBodyID {  // null: a fixed body or the floor, static in ODE
-    return who == kRobotId ? bodies_[0] : who == kFloorId ? nullptr : body_of_scene_body_[who];
+    const int slot = who == kFloorId ? -1 : slot_of(who);
+    return slot < 0 ? nullptr : bodies_[static_cast<std::size_t>(slot)];
   };
   for (const Contact& c : contacts_) {
     dContact joint;
@@ -504,7 +554,7 @@ StepResult World::step(Real fx, Real fy) {
     dJointAttach(j, body_of(c.a), body_of(c.b));
   }
 
-  // Step 3: the robot's force, the solver (frozen bodies are disabled: ODE skips them).
+  // Step 3: the robot's force, the solver (frozen bodies are not in ODE's world at all).
   dBodyAddForce(bodies_[0], fx, fy, 0.0);
   lcp_failed_this_step = false;  // world.hpp, trap 4
   if (w.solver == Solver::kStep) {
@@ -533,9 +583,13 @@ StepResult World::step(Real fx, Real fy) {
 Real World::energy() const {
   Real e = 0.0;
   const Eigen::Vector3d g = scene_.world.gravity;
-  for (dBodyID b : bodies_) {
-    dMass m;
-    dBodyGetMass(b, &m);
+  for (int slot = 0; slot < slot_count(); ++slot) {
+    const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
+    const dMass& m = masses_[static_cast<std::size_t>(slot)];
+    if (b == nullptr) {  // parked: at rest
+      e -= m.mass * g.dot(Eigen::Map<const Eigen::Vector3d>(&parked_[kBodyStateSize * static_cast<std::size_t>(slot)]));
+      continue;
+    }
     const Eigen::Map<const Eigen::Vector3d> v(dBodyGetLinearVel(b));
     const Eigen::Map<const Eigen::Vector3d> p(dBodyGetPosition(b));
     Eigen::Vector3d w_body;  // angular velocity in the body frame, where the inertia is constant

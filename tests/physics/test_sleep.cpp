@@ -52,17 +52,30 @@ pp::Scene room_with_cubes(const std::vector<double>& xs) {
 pp::Scene room_with_two_cubes() { return room_with_cubes({0, 25}); }
 
 // Every contact at the world's current configuration, by a full query of every pair (resting
-// bodies included), in collide()'s order.
+// bodies included), in collide()'s order. A frozen body has no ODE body: its pose is that of a
+// body of a scratch ODE world given its numbers (the rotation ODE derives from its quaternion).
 std::vector<pp::Contact> full_query(const pp::World& w, const pp::ContactGenerator& all) {
   std::vector<pp::BodyPose> poses(static_cast<std::size_t>(w.slot_count()));
+  std::vector<Real> x(static_cast<std::size_t>(w.state_dimension()));
+  w.read_state(x);
+  const dWorldID scratch = dWorldCreate();
+  const dBodyID stand_in = dBodyCreate(scratch);
   for (int s = 0; s < w.slot_count(); ++s) {
-    const dReal* p = dBodyGetPosition(w.ode_body(s));
-    const dReal* r = dBodyGetRotation(w.ode_body(s));
+    dBodyID body = w.ode_body(s);
+    if (body == nullptr) {
+      const Real* n = &x[static_cast<std::size_t>(s * kDim)];
+      dBodySetPosition(stand_in, n[pp::kPos], n[pp::kPos + 1], n[pp::kPos + 2]);
+      dBodySetQuaternion(stand_in, n + pp::kQuat);
+      body = stand_in;
+    }
+    const dReal* p = dBodyGetPosition(body);
+    const dReal* r = dBodyGetRotation(body);
     pp::BodyPose& pose = poses[static_cast<std::size_t>(s)];
     pose = pp::BodyPose::Identity();
     pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
     pose.linear() << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
   }
+  dWorldDestroy(scratch);
   std::vector<pp::Contact> out;
   all.collide(poses, out);
   return out;
@@ -381,7 +394,7 @@ void expect_same_world(const pp::World& a, const pp::World& b, int at) {
   for (int s = 0; s < a.slot_count(); ++s) {
     EXPECT_EQ(a.resting(s), b.resting(s)) << "propagation " << at << " slot " << s;
     for (dBodyID body : {a.ode_body(s), b.ode_body(s)})
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; body != nullptr && k < 3; ++k) {
         EXPECT_EQ(dBodyGetForce(body)[k], 0.0) << "propagation " << at << " slot " << s;
         EXPECT_EQ(dBodyGetTorque(body)[k], 0.0) << "propagation " << at << " slot " << s;
       }

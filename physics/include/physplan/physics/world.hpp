@@ -132,7 +132,8 @@ class World {
   /// bodies and the floor join nothing: a body may lean on a wall). A body *rests* when every
   /// member of its group is still: so a group with the robot in it never rests, and neither does
   /// one with a body in motion. A resting body sits the next step out: its velocities are set to
-  /// exactly zero, ODE does not integrate it (disabled), and none of its contacts act (not listed).
+  /// exactly zero, ODE does not integrate it (its 13 numbers are kept by the world and its ODE body
+  /// destroyed: see ode_body()), and none of its contacts act (not listed).
   /// It stays frozen, step after step, while its group stays as it is. When, at the configuration a
   /// step or a state write ends in, a member of a resting group is written or a contact appears
   /// between a member and a slot outside the group, the whole group is looked at again at that
@@ -142,7 +143,8 @@ class World {
   /// they cost nothing. The rule reads only the state and the contacts at it, so propagation stays
   /// deterministic and "write the state, step" a function of the state. What a sleeping body costs
   /// a step: nothing of FCL (resting groups never touch each other, and none of their members
-  /// moved), nothing of ODE but a skipped list entry, no state write. Groups, not single bodies: a
+  /// moved), nothing of ODE (ODE's step visits every body in its world, enabled or not, so a
+  /// frozen body is not in it), no state write. Groups, not single bodies: a
   /// body pushed against another one or a wall comes to rest there, and one rule for lone bodies
   /// only would keep it awake, at full cost, for the rest of a run.
   ///
@@ -172,7 +174,12 @@ class World {
   /// since.
   bool was_resting(int slot) const { return frozen_[static_cast<std::size_t>(slot)] != 0; }
 
-  /// ODE's world and the ODE body of a slot, for tests and tutorials that use ODE directly.
+  /// ODE's world and the ODE body of a slot, for tests and tutorials that use ODE directly. A
+  /// frozen slot (was_resting()) has no ODE body: null. A body is made again (a new dBodyID, the
+  /// same numbers) when it wakes or is written, and those after it in slot order are made again
+  /// before the next step, so that ODE lists its bodies in descending slot order, as it did when
+  /// they were made in slot order: ODE's step depends on that order (its islands start from the
+  /// first body listed), and with the order fixed it does not depend on who slept before.
   ///@{
   dWorldID ode_world() const { return world_; }
   dBodyID ode_body(int slot) const { return bodies_[static_cast<std::size_t>(slot)]; }
@@ -189,6 +196,11 @@ class World {
   /// other contacts).
   bool is_still(int slot, std::size_t floor_contacts) const;
   bool holds(int slot, const Real* s) const;  ///< the slot's 13 numbers are s's, bit for bit
+  void read_body(int slot, Real* s) const;      ///< the slot's 13 numbers, ODE's or parked
+  void park(int slot);         ///< frozen: its numbers kept in parked_, its ODE body destroyed
+  void unpark(int slot);       ///< woken or written: its ODE body made again, from parked_
+  void create_body(int slot, const Real* s);  ///< a new ODE body for the slot, holding s
+  void reorder_bodies();  ///< ODE's list in descending slot order again (see ode_body())
   Real friction(int a, int b) const;
   static void set_canonical_quaternion(dBodyID body, const dReal* q);
 
@@ -197,9 +209,11 @@ class World {
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;  ///< this world's own (see the constructor)
   dJointGroupID contact_group_ = nullptr;
-  std::vector<dBodyID> bodies_;              ///< per slot
-  std::vector<dBodyID> body_of_scene_body_;  ///< per scene body; null for fixed ones
-  std::vector<int> slot_of_scene_body_;      ///< per scene body; -1 for fixed ones
+  std::vector<dBodyID> bodies_;          ///< per slot; null while frozen (see ode_body())
+  std::vector<dMass> masses_;            ///< per slot
+  std::vector<Real> parked_;             ///< 13 numbers per slot: a frozen slot's
+  int reorder_from_ = 0;                 ///< the lowest slot made again since the last step
+  std::vector<int> slot_of_scene_body_;  ///< per scene body; -1 for fixed ones
   /// Sleeping (see step()), per slot: rests at the current configuration; frozen (disabled in
   /// ODE, velocities zero); queued to be frozen at the next step; the next member of its resting
   /// group (a cycle through the group; -1 for a slot in none).
