@@ -173,7 +173,7 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
     slot_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = static_cast<int>(i + 1);
   const std::size_t slots = bodies_.size();
   parked_.assign(slots * kBodyStateSize, 0.0);
-  reorder_from_ = slot_count();  // in order
+  reorder_from_ = slot_count();   // in order
   cap_corners_.assign(slots, 0);  // the robot never rests
   for (std::size_t i = 0; i < movable_bodies().size(); ++i)
     cap_corners_[i + 1] = static_cast<int>(
@@ -587,7 +587,8 @@ Real World::energy() const {
     const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
     const dMass& m = masses_[static_cast<std::size_t>(slot)];
     if (b == nullptr) {  // parked: at rest
-      e -= m.mass * g.dot(Eigen::Map<const Eigen::Vector3d>(&parked_[kBodyStateSize * static_cast<std::size_t>(slot)]));
+      e -= m.mass * g.dot(Eigen::Map<const Eigen::Vector3d>(
+                        &parked_[kBodyStateSize * static_cast<std::size_t>(slot)]));
       continue;
     }
     const Eigen::Map<const Eigen::Vector3d> v(dBodyGetLinearVel(b));

@@ -196,9 +196,9 @@ class World {
   /// other contacts).
   bool is_still(int slot, std::size_t floor_contacts) const;
   bool holds(int slot, const Real* s) const;  ///< the slot's 13 numbers are s's, bit for bit
-  void read_body(int slot, Real* s) const;      ///< the slot's 13 numbers, ODE's or parked
-  void park(int slot);         ///< frozen: its numbers kept in parked_, its ODE body destroyed
-  void unpark(int slot);       ///< woken or written: its ODE body made again, from parked_
+  void read_body(int slot, Real* s) const;    ///< the slot's 13 numbers, ODE's or parked
+  void park(int slot);    ///< frozen: its numbers kept in parked_, its ODE body destroyed
+  void unpark(int slot);  ///< woken or written: its ODE body made again, from parked_
   void create_body(int slot, const Real* s);  ///< a new ODE body for the slot, holding s
   void reorder_bodies();  ///< ODE's list in descending slot order again (see ode_body())
   Real friction(int a, int b) const;
