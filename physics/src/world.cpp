@@ -518,8 +518,8 @@ StepResult World::step(Real fx, Real fy) {
   moved_.clear();
   // Step 0: nothing ODE would abort on (see world.hpp, trap 3): the step is refused instead.
   if (degenerate_ || !std::isfinite(fx + fy)) return StepResult::kRefused;
-  // Step 1: the bodies found resting and not yet frozen are frozen: exactly still, disabled in
-  // ODE until something touches them. The bodies frozen already cost nothing here.
+  // Step 1: the bodies found resting and not yet frozen are frozen: exactly still, out of ODE's
+  // world until something touches them. The bodies frozen already cost nothing here.
   for (int slot : to_freeze_) {
     const auto s = static_cast<std::size_t>(slot);
     freeze_queued_[s] = 0;

@@ -214,9 +214,9 @@ class World {
   std::vector<Real> parked_;             ///< 13 numbers per slot: a frozen slot's
   int reorder_from_ = 0;                 ///< the lowest slot made again since the last step
   std::vector<int> slot_of_scene_body_;  ///< per scene body; -1 for fixed ones
-  /// Sleeping (see step()), per slot: rests at the current configuration; frozen (disabled in
-  /// ODE, velocities zero); queued to be frozen at the next step; the next member of its resting
-  /// group (a cycle through the group; -1 for a slot in none).
+  /// Sleeping (see step()), per slot: rests at the current configuration; frozen (parked: out of
+  /// ODE's world, velocities zero); queued to be frozen at the next step; the next member of its
+  /// resting group (a cycle through the group; -1 for a slot in none).
   std::vector<char> resting_, frozen_, freeze_queued_;
   std::vector<int> group_next_;
   std::vector<int> cap_corners_;  ///< per slot: the corners of a cap (box 4, prism n, sphere 0)
