@@ -5,6 +5,7 @@
 /// the touched body's frame (asked per contact), and how each body moved during the step.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -53,11 +54,22 @@ class InstantiatedKnowledge {
   ///@}
 
  private:
-  BodyMotion motion_of(StateView before, StateView after, int offset) const;
+  /// The last quaternion turned into a yaw, and that yaw: a body at rest (most of them, in
+  /// clutter) keeps its quaternion, and its yaw is not computed again (the same bits: atan2 of
+  /// the same numbers).
+  struct YawMemo {
+    std::array<double, 4> q{};
+    double yaw = 0.0;
+    bool set = false;
+  };
+  static double yaw_at(const double* q, YawMemo& memo);
+  BodyMotion motion_of(StateView before, StateView after, int offset, YawMemo& memo);
 
   const AbstractKnowledge& abstract_;
   std::span<const physics::Contact> contacts_;
   std::vector<BodyMotion> motion_;
+  std::vector<YawMemo> yaw_memo_;  ///< per scene body
+  YawMemo robot_yaw_memo_;
   BodyMotion robot_;
   StateView after_;
 };
