@@ -7,6 +7,9 @@
 //                           walls, a 300 x 300 room, larger from N = 100 on so that the density
 //                           stays that of 100 cubes in it), resting bodies asleep as in planning
 //   ClutterStep/n:N/awake   the same with every body simulated at every step
+//   ClutterStep/n:N/alone   asleep, on a workload in which only the robot is ever awake (it
+//                           touches no cube): the same moving part at every N, so that the
+//                           difference between two N is what the sleeping bodies cost
 //   ClutterWrite/n:N        World::write_state alone, of the workload's start states in turn
 //                           (what a planner does before each propagation)
 //
@@ -23,6 +26,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bm_support.hpp"
@@ -57,21 +61,23 @@ const pp::Scene& clutter_scene(int n) {
 
 // A planner-like workload (bm_support.hpp's grow_workload) kept to the regime measured here:
 // a propagation joins it, and its end the tree, only if no step of it has more than
-// kMaxMoving movable bodies awake (the robot aside). Grown with sleeping on; both variants
-// replay the same propagations.
+// max_moving movable bodies awake (the robot aside): kMaxMoving, or 0 for `alone`. Grown with
+// sleeping on; the asleep and awake variants replay the same propagations.
 constexpr int kMaxMoving = 3;
-const std::vector<Propagation>& clutter_workload(int n, int propagations) {
-  static std::map<std::pair<int, int>, std::vector<Propagation>> cache;
-  const auto key = std::make_pair(n, propagations);
+const std::vector<Propagation>& clutter_workload(int n, int propagations,
+                                                 int max_moving = kMaxMoving) {
+  static std::map<std::tuple<int, int, int>, std::vector<Propagation>> cache;
+  const auto key = std::make_tuple(n, propagations, max_moving);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   pp::PushSystem system(clutter_scene(n));
   pp::World& world = system.world();
-  auto few_move = [&world](const Propagation& p) {
+  auto few_move = [&world, max_moving](const Propagation& p) {
     world.write_state(p.from);
+    if (static_cast<int>(world.awake_slots().size()) > max_moving + 1) return false;
     for (int k = 0; k < p.steps; ++k) {
       if (world.step(p.u[0], p.u[1]) != pp::StepResult::kOk) break;
-      if (static_cast<int>(world.awake_slots().size()) > kMaxMoving + 1) return false;
+      if (static_cast<int>(world.awake_slots().size()) > max_moving + 1) return false;
     }
     return true;
   };
@@ -85,10 +91,11 @@ int propagations_for(int n, bool sleep) {
   return std::max(10, 2000 * 5 / n);  // an awake step costs about N times one body
 }
 
-void run_step(benchmark::State& state, int n, bool sleep) {
+void run_step(benchmark::State& state, int n, bool sleep, int max_moving = kMaxMoving) {
   pp::Scene scene = clutter_scene(n);
   scene.world.sleep_resting_bodies = sleep;
-  const std::vector<Propagation>& work = clutter_workload(n, propagations_for(n, sleep));
+  const std::vector<Propagation>& work =
+      clutter_workload(n, propagations_for(n, sleep), max_moving);
   pp::PushSystem system(scene);
   // Untimed: how many slots ODE integrates per step on this workload.
   double awake = 0.0, awake_max = 0.0, counted = 0.0, still = 0.0;
@@ -149,6 +156,9 @@ int register_all() {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ClutterStep/" + name + "/awake").c_str(),
                                  [n](benchmark::State& s) { run_step(s, n, false); })
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("ClutterStep/" + name + "/alone").c_str(),
+                                 [n](benchmark::State& s) { run_step(s, n, true, 0); })
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ClutterWrite/" + name).c_str(), [n](benchmark::State& s) {
       run_write(s, n);
