@@ -13,8 +13,10 @@
 
 #include <fmt/format.h>
 
+#include "physplan/bench/plugin.hpp"
 #include "physplan/bench/process_pool.hpp"
 #include "physplan/bench/runner.hpp"
+#include "physplan/knowledge/rule_registry.hpp"
 #include "physplan/planners/registry.hpp"
 
 namespace physplan::bench {
@@ -116,7 +118,8 @@ Command parse_command_line(const std::vector<std::string>& args) {
   app.require_subcommand(0, 1);
 
   std::string scenes_text = "paper_a,paper_b,paper_c", planners_text = default_planners();
-  std::vector<std::string> scene_files;
+  std::vector<std::string> scene_files, plugins;
+  std::string rules_text = std::string(knowledge::kPaperRules);
   std::string runs = "10", time_limit = fmt::format("{:g}", kDefaultTimeLimit), seed = "1", workers,
               out = "results", shard = "1/1", memory_limit,
               objective = std::string(kDefaultObjective);
@@ -139,6 +142,14 @@ Command parse_command_line(const std::vector<std::string>& args) {
       ->capture_default_str();
   app.add_flag("--no-rules", no_rules,
                "plan with physics' own checks only (no manipulation rules)");
+  app.add_option("--rules", rules_text,
+                 "comma-separated registered rules planned with and checked; 'paper' is the "
+                 "paper's three (axis-only, in-bounds, free-push)")
+      ->capture_default_str();
+  app.add_option("--plugin", plugins,
+                 "a shared library adding planners or rules (physplan_add_planner_plugin); "
+                 "repeatable; loaded before the other flags are read")
+      ->allow_extra_args(false);
   app.add_option("--memory-limit", memory_limit,
                  "address-space limit of each worker process (it plans run after run) in MB, "
                  "0 for none (default: 3/4 of the memory shared among the workers)");
@@ -187,6 +198,16 @@ Command parse_command_line(const std::vector<std::string>& args) {
   config.out_dir = out;
   parse_shard(shard, config);
   config.rules = !no_rules;
+  if (no_rules && app.count("--rules") > 0)
+    throw std::invalid_argument("--rules '" + rules_text +
+                                "' and --no-rules: expected one of the two");
+  config.rule_names = split(rules_text);
+  for (const std::string& path : plugins) {
+    config.plugins.push_back(plugin_ref(path));
+    for (std::size_t i = 0; i + 1 < config.plugins.size(); ++i)
+      if (config.plugins[i].file == config.plugins.back().file)
+        throw std::invalid_argument("--plugin " + path + ": given twice");
+  }
   config.memory_limit_mb =
       memory_limit.empty()
           ? default_memory_limit_mb(config.workers)

@@ -9,6 +9,7 @@
 
 #include "physplan/bench/runner.hpp"
 #include "physplan/cost.hpp"
+#include "physplan/knowledge/rule_registry.hpp"
 #include "physplan/planners/registry.hpp"
 
 namespace physplan::bench {
@@ -111,6 +112,7 @@ void validate(const Config& c) {
     throw std::invalid_argument("--planners: unknown planner '" + p + "'; known: " + known);
   }
   parse_objective(c.objective, "--objective");
+  knowledge::expand_rule_names(c.rule_names, "--rules");
   std::map<std::string, std::string> scenes;  // name -> file
   for (const SceneRef& s : c.scenes) {
     const auto [it, fresh] = scenes.emplace(s.name, s.file);

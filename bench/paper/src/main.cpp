@@ -15,6 +15,7 @@
 #include <variant>
 
 #include "physplan/bench/command_line.hpp"
+#include "physplan/bench/plugin.hpp"
 #include "physplan/bench/runner.hpp"
 
 namespace physplan::bench {
@@ -25,7 +26,11 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   std::string out_dir;
   try {
-    const Command command = parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    // Plugins first (plugin.hpp): their planners and rules are then known to the flags, and
+    // every worker process, forked later, has them.
+    for (const std::string& plugin : plugin_arguments(args)) load_plugin(plugin);
+    const Command command = parse_command_line(args);
     if (const auto* help = std::get_if<HelpCommand>(&command)) {
       std::cout << help->text;
       return 0;

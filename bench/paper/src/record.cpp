@@ -19,6 +19,9 @@ json to_json(const Config& c) {
   json scenes = json::array();
   for (const SceneRef& s : c.scenes)
     scenes.push_back({{"name", s.name}, {"file", s.file}, {"content_hash", s.hash}});
+  json plugins = json::array();
+  for (const PluginRef& p : c.plugins)
+    plugins.push_back({{"file", p.file}, {"content_hash", p.hash}});
   return {{"scenes", scenes},
           {"planners", c.planners},
           {"planner_settings", c.planner_settings},
@@ -27,6 +30,8 @@ json to_json(const Config& c) {
           {"time_limit", c.time_limit},
           {"seed", c.seed},
           {"rules", c.rules},
+          {"rule_names", c.rule_names},
+          {"plugins", plugins},
           {"workers", c.workers},
           {"shard", {c.shard_index, c.shard_count}},
           {"memory_limit_mb", c.memory_limit_mb},
@@ -110,6 +115,18 @@ Config config_from_json(const json& j, const std::string& file) {
   c.time_limit = read.number(j, "time_limit");
   c.seed = read.unsigned_integer(j, "seed");
   c.rules = read.boolean(j, "rules");
+  // Folders written before --rules and --plugin existed have neither field: the paper's rules,
+  // no plugin.
+  if (j.contains("rule_names")) {
+    c.rule_names.clear();
+    for (const json& r : read.array(j, "rule_names")) {
+      if (!r.is_string()) read.fail("rule_names", "an array of names", r);
+      c.rule_names.push_back(r.get<std::string>());
+    }
+  }
+  if (j.contains("plugins"))
+    for (const json& p : read.array(j, "plugins"))
+      c.plugins.push_back({read.text(p, "file"), read.text(p, "content_hash")});
   c.workers = static_cast<int>(read.integer(j, "workers", 1, kMaxWorkers));
   const json& shard = read.array(j, "shard");
   const auto positive = [](const json& v) {

@@ -13,7 +13,7 @@
 #include "physplan/bench/resimulation.hpp"
 #include "physplan/bench/runner.hpp"
 #include "physplan/cost.hpp"
-#include "physplan/knowledge/rule_set.hpp"
+#include "physplan/knowledge/rule_registry.hpp"
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/planners/registry.hpp"
 #include "physplan/replay.hpp"
@@ -24,11 +24,12 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The paper's rules for a scene, plugged into (or out of) a push system.
+// The configuration's rules (--rules, the paper's by default) for a scene, plugged into (or out
+// of) a push system.
 struct Rules {
-  explicit Rules(physics::PushSystem& system)
+  Rules(physics::PushSystem& system, const std::vector<std::string>& names)
       : knowledge(knowledge::derive_abstract_knowledge(system)),
-        set(knowledge::RuleSet::paper_rules(knowledge)) {}
+        set(knowledge::make_rule_set(knowledge, names)) {}
   knowledge::AbstractKnowledge knowledge;
   knowledge::RuleSet set;
 };
@@ -65,7 +66,7 @@ ParameterMap planner_settings(const Config& config, const std::string& planner) 
 
 SharedEstimates shared_estimates(const Config& config, const physics::Scene& scene) {
   physics::PushSystem system(scene);
-  Rules rules(system);
+  Rules rules(system, config.rule_names);
   if (config.rules) system.set_validator(&rules.set);
   return {.syclop_free_volume = syclop::measure_free_volume(system.problem())};
 }
@@ -92,7 +93,7 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   r.seed = job.seed;
 
   physics::PushSystem system(scene);
-  Rules planning_rules(system);
+  Rules planning_rules(system, config.rule_names);
   if (config.rules) system.set_validator(&planning_rules.set);
   const Problem problem = system.problem();
 
@@ -150,7 +151,7 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
     for (const knowledge::RuleCount& c : planning_rules.set.counts()) rejected += c.rejected;
     if (rejected > 0) r.broken_rule = planning_rules.set.last_rejection().rule;
   } else {
-    Rules checking_rules(system);
+    Rules checking_rules(system, {std::string(knowledge::kPaperRules)});
     system.set_validator(&checking_rules.set);
     const ReplayReport checked = replay(system.problem(), path);
     r.rules_respected = checked.all_steps_valid;

@@ -186,6 +186,27 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
   if (saved.time_limit != now.time_limit) differs("another --time-limit");
   if (saved.seed != now.seed) differs("another --seed");
   if (saved.rules != now.rules) differs("another --no-rules setting");
+  const auto joined = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& n : names) text += (text.empty() ? "" : ",") + n;
+    return text;
+  };
+  if (saved.rule_names != now.rule_names)
+    differs("other --rules (" + joined(saved.rule_names) + " then, " + joined(now.rule_names) +
+            " now)");
+  // Plugins by content: a shard may load the same build from another path.
+  const auto loads = [](const Config& c, const PluginRef& p) {
+    return std::any_of(c.plugins.begin(), c.plugins.end(),
+                       [&](const PluginRef& q) { return q.hash == p.hash; });
+  };
+  for (const PluginRef& p : saved.plugins)
+    if (!loads(now, p))
+      differs("--plugin " + p.file + " (content hash " + p.hash +
+              "), which is not loaded now: add the same --plugin (a planner or rule of it would "
+              "be missing, or another build of it would plan differently)");
+  for (const PluginRef& p : now.plugins)
+    if (!loads(saved, p))
+      differs("no --plugin " + p.file + " (content hash " + p.hash + ")");
   if (resume && (saved.shard_index != now.shard_index || saved.shard_count != now.shard_count))
     differs("another --shard (" + std::to_string(saved.shard_index) + "/" +
             std::to_string(saved.shard_count) + ")");

@@ -6,7 +6,8 @@
 ///   ```text
 ///   physplan-bench [--scenes paper_a,paper_b,paper_c | FILE.yaml ...] [--planners rrt,est,...]
 ///                  [--runs N] [--time-limit SECONDS] [--seed S] [--workers N] [--out DIR]
-///                  [--resume] [--shard K/N] [--no-rules] [--memory-limit MB]
+///                  [--resume] [--shard K/N] [--no-rules | --rules paper,my-rule,...]
+///                  [--memory-limit MB] [--objective NAME] [--plugin LIB.so ...]
 ///   physplan-bench merge DIR... --out DIR [--force]
 ///   ```
 ///
@@ -42,7 +43,8 @@ struct HelpCommand {
 using Command = std::variant<BenchCommand, MergeCommand, HelpCommand>;
 
 /// `args`: the arguments after the program's name. Throws std::invalid_argument naming the flag
-/// and what was expected.
+/// and what was expected. Loads nothing: the plugins of --plugin are recorded in the Config, and
+/// their planners and rules are known only if they were loaded before (plugin.hpp; main() does).
 Command parse_command_line(const std::vector<std::string>& args);
 
 /// Arguments stored as text, one a line (the fuzz target's input and its corpus files): the text

@@ -27,6 +27,12 @@ struct SceneRef {
   std::string hash;  ///< content_hash() of the file when the benchmark started
 };
 
+/// A plugin the benchmark loaded (--plugin, plugin.hpp): its file and the file's content hash.
+struct PluginRef {
+  std::string file;  ///< the shared library, as an absolute path
+  std::string hash;  ///< content_hash() of the file when the benchmark started
+};
+
 /// A benchmark's configuration (config.json): what runs, with which limits, where.
 struct Config {
   std::vector<SceneRef> scenes;       ///< --scenes
@@ -35,6 +41,12 @@ struct Config {
   double time_limit = 30.0;           ///< seconds per run
   std::uint64_t seed = 1;             ///< the base seed
   bool rules = true;                  ///< plan with the knowledge module's rules
+  /// --rules: the rules planned with (and checked), knowledge/rule_registry.hpp's names; "paper"
+  /// is the paper's three. With --no-rules (`rules` false) the paper's check the replay.
+  std::vector<std::string> rule_names{"paper"};
+  /// --plugin: the shared libraries loaded before the flags were read, whose planners and
+  /// rules the configuration may name. A resumed benchmark must load the same ones.
+  std::vector<PluginRef> plugins;
   /// What every planner is given besides its seed and the scene's goal bias (e.g. from a flag).
   std::map<std::string, std::string> planner_settings;
   /// --objective: the cost optimising planners (sst) minimise, given to them alone, and the cost
