@@ -28,6 +28,7 @@ endif()
 include(GNUInstallDirs)
 include(cmake/PhysplanWarnings.cmake)   # physplan_set_warnings(target)
 include(cmake/PhysplanModule.cmake)     # physplan_add_module(name SOURCES ...)
+include(cmake/PhysplanPlugin.cmake)     # physplan_add_planner_plugin(name SOURCES ...)
 
 if(PHYSPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -153,6 +153,7 @@ list(REMOVE_DUPLICATES _physplan_find_modules)
 install(FILES
   ${PROJECT_BINARY_DIR}/physplanConfig.cmake
   ${PROJECT_BINARY_DIR}/physplanConfigVersion.cmake
+  ${CMAKE_CURRENT_LIST_DIR}/PhysplanPlugin.cmake
   ${_physplan_find_modules}
   DESTINATION ${PHYSPLAN_INSTALL_CMAKEDIR})
 

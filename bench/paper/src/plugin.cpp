@@ -5,6 +5,9 @@
 
 #include <dlfcn.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <stdexcept>
 
@@ -20,6 +23,41 @@ namespace {
 [[noreturn]] void refuse(const std::string& path, const std::string& why) {
   throw std::invalid_argument("--plugin " + path + ": " + why);
 }
+
+// A registrar that throws (register_planner: a name already registered) throws inside the
+// dynamic loader, which no exception can leave: the program would end in std::terminate. While a
+// plugin loads, std::terminate instead says which plugin failed and why, and exits with the
+// status of any refused flag (2). Nothing is to be cleaned up yet: no folder is locked and no
+// worker started before the plugins are loaded.
+std::string loading;  // the plugin being loaded, for the handler
+
+[[noreturn]] void registrar_failed() {
+  std::string why = "an exception";
+  try {
+    if (const std::exception_ptr e = std::current_exception()) std::rethrow_exception(e);
+  } catch (const std::exception& e) {
+    why = e.what();
+  } catch (...) {
+  }
+  const std::string message = "physplan-bench: --plugin " + loading +
+                              ": its registration failed while it was loaded: " + why + "\n";
+  std::fputs(message.c_str(), stderr);
+  std::fflush(stderr);
+  std::_Exit(2);
+}
+
+class RegistrarGuard {
+ public:
+  explicit RegistrarGuard(const std::string& path) : previous_(std::set_terminate(registrar_failed)) {
+    loading = path;
+  }
+  ~RegistrarGuard() { std::set_terminate(previous_); }
+  RegistrarGuard(const RegistrarGuard&) = delete;
+  RegistrarGuard& operator=(const RegistrarGuard&) = delete;
+
+ private:
+  std::terminate_handler previous_;
+};
 
 }  // namespace
 
@@ -55,12 +93,11 @@ void load_plugin(const std::string& path) {
   // An absolute path: dlopen would search the library path for a bare name, not this folder.
   const std::string file = plugin_ref(path).file;
   const std::size_t planners = planner_names().size(), rules = knowledge::rule_names().size();
+  // RTLD_NOW: a symbol the program lacks is an error now, not a crash in the middle of a run.
   void* handle = nullptr;
-  try {
-    // RTLD_NOW: a symbol the program lacks is an error now, not a crash in the middle of a run.
+  {
+    const RegistrarGuard guard(path);
     handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  } catch (const std::exception& e) {  // a registrar threw (a name already registered)
-    refuse(path, std::string("its registration failed: ") + e.what());
   }
   if (handle == nullptr) {
     const char* error = ::dlerror();

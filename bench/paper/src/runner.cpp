@@ -160,6 +160,20 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
     throw std::invalid_argument(where + " was written with " + what +
                                 "; run with the same settings, or choose another --out");
   };
+  // Plugins first (without one, its planners and rules are missing too), by content: a shard
+  // may load the same build from another path.
+  const auto loads = [](const Config& c, const PluginRef& p) {
+    return std::any_of(c.plugins.begin(), c.plugins.end(),
+                       [&](const PluginRef& q) { return q.hash == p.hash; });
+  };
+  for (const PluginRef& p : saved.plugins)
+    if (!loads(now, p))
+      differs("--plugin " + p.file + " (content hash " + p.hash +
+              "), which is not loaded now: add the same --plugin (a planner or rule of it would "
+              "be missing, or another build of it would plan differently)");
+  for (const PluginRef& p : now.plugins)
+    if (!loads(saved, p))
+      differs("no --plugin " + p.file + " (content hash " + p.hash + ")");
   std::vector<std::string> a, b;
   for (const SceneRef& s : saved.scenes) a.push_back(s.name);
   for (const SceneRef& s : now.scenes) b.push_back(s.name);
@@ -194,19 +208,6 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
   if (saved.rule_names != now.rule_names)
     differs("other --rules (" + joined(saved.rule_names) + " then, " + joined(now.rule_names) +
             " now)");
-  // Plugins by content: a shard may load the same build from another path.
-  const auto loads = [](const Config& c, const PluginRef& p) {
-    return std::any_of(c.plugins.begin(), c.plugins.end(),
-                       [&](const PluginRef& q) { return q.hash == p.hash; });
-  };
-  for (const PluginRef& p : saved.plugins)
-    if (!loads(now, p))
-      differs("--plugin " + p.file + " (content hash " + p.hash +
-              "), which is not loaded now: add the same --plugin (a planner or rule of it would "
-              "be missing, or another build of it would plan differently)");
-  for (const PluginRef& p : now.plugins)
-    if (!loads(saved, p))
-      differs("no --plugin " + p.file + " (content hash " + p.hash + ")");
   if (resume && (saved.shard_index != now.shard_index || saved.shard_count != now.shard_count))
     differs("another --shard (" + std::to_string(saved.shard_index) + "/" +
             std::to_string(saved.shard_count) + ")");
@@ -343,6 +344,31 @@ int run_benchmark(const Config& config, bool resume, std::ostream& progress) {
 // ---------------------------------------------------------------------------------------------
 // Merge
 
+namespace {
+
+// The tree pictures are drawn by the runs (run 0 of each scene and planner), so each one is in
+// the folder of the shard that ran it: copied into out/pictures, from the first folder that has
+// it. Returns what could not be copied.
+std::vector<std::string> merge_pictures(const std::vector<std::string>& dirs, const fs::path& out) {
+  std::vector<std::string> missing;
+  const fs::path to = out / "pictures";
+  std::error_code ec;
+  fs::create_directories(to, ec);
+  if (ec) return {to.string() + ": cannot create it (" + ec.message() + ")"};
+  std::set<std::string> copied;
+  for (const std::string& dir : dirs)
+    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(dir) / "pictures", ec)) {
+      const fs::path name = e.path().filename();
+      if (!e.is_regular_file() || !copied.insert(name.string()).second) continue;
+      if (fs::exists(to / name) && fs::equivalent(e.path(), to / name, ec)) continue;  // merged in place
+      fs::copy_file(e.path(), to / name, fs::copy_options::overwrite_existing, ec);
+      if (ec) missing.push_back((to / name).string() + ": not copied (" + ec.message() + ")");
+    }
+  return missing;
+}
+
+}  // namespace
+
 void merge_results(const std::vector<std::string>& dirs, const std::string& out_dir,
                    std::ostream& log, bool force) {
   check(!dirs.empty(), "merge: expected at least one results folder");
@@ -395,7 +421,8 @@ void merge_results(const std::vector<std::string>& dirs, const std::string& out_
   replace_file((out / "config.json").string(), to_json(merged).dump(2) + "\n");
   replace_file((out / "results.jsonl").string(), lines_of(records));
   log << "merge: " << records.size() << " runs into " << out_dir << "\n";
-  report_or_say_what_is_missing(merged, records, log, report_options(merged, ""), {});
+  report_or_say_what_is_missing(merged, records, log, report_options(merged, ""),
+                                merge_pictures(dirs, out));
 }
 
 }  // namespace physplan::bench

@@ -86,10 +86,11 @@ struct OutputIncomplete : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Joins the results of several output folders (shards) into `out_dir` and writes the report.
+/// Joins the results of several output folders (shards) into `out_dir`, with their pictures/
+/// (each run 0's tree picture is in the folder of the shard that ran it), and writes the report.
 /// Refused before any work: a folder without results.jsonl or config.json, configurations that
 /// differ but for the shard and --runs (scenes' content, planners, their settings, objective,
-/// limit, seed, rules), a run recorded twice with different outcomes, and an `out_dir` that already
+/// limit, seed, rules, plugins by content), a run recorded twice with different outcomes, and an `out_dir` that already
 /// holds results unless `force`. A report file that cannot be written: OutputIncomplete, at the
 /// end.
 void merge_results(const std::vector<std::string>& dirs, const std::string& out_dir,
