@@ -85,3 +85,4 @@ if(PHYSPLAN_BUILD_TUTORIALS)
 endif()
 include(cmake/PhysplanInstall.cmake)
 include(cmake/PhysplanDocs.cmake)      # the `docs` target: the API reference (Doxygen)
+include(cmake/PhysplanPackage.cmake)   # cpack -G DEB: the Debian package of the installed layout

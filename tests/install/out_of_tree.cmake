@@ -3,13 +3,16 @@
 # would: tests/install/run_consumer.cmake and tests/contract/run_coursework.cmake.
 #   include(${CMAKE_CURRENT_LIST_DIR}/.../out_of_tree.cmake)
 #   out_of_tree_start(<label>)                  checks -D variables, cleans WORK_DIR, installs
+#   out_of_tree_prepare(<label>)                the same without the install (set `prefix` then)
 #   out_of_tree_step(<name> <command>...)       runs a command; on failure stops with its output
 #   out_of_tree_configure_args(<var> <src> <build>)  cmake -S/-B args against the fresh prefix
+#   out_of_tree_check_report(<out> <planner> <runs>)  the planner's runs on paper_a, in the report
+#   out_of_tree_plugin(<physplan-bench> <plugin source> <run folder>)  builds and runs a plugin
 # Each reads PHYSPLAN_BINARY_DIR, WORK_DIR, CONFIG and the optional GENERATOR, CXX_COMPILER and
 # CXX_FLAGS given with -D, and sets `prefix` (WORK_DIR/prefix).
 
-# out_of_tree_start(<label> <required -D variable>...)
-macro(out_of_tree_start label)
+# out_of_tree_prepare(<label> <required -D variable>...): checks the -D variables, cleans WORK_DIR.
+macro(out_of_tree_prepare label)
   set(_oot_label "${label}")
   foreach(required PHYSPLAN_BINARY_DIR WORK_DIR ${ARGN})
     if(NOT DEFINED ${required} OR "${${required}}" STREQUAL "")
@@ -19,10 +22,15 @@ macro(out_of_tree_start label)
   if(NOT CONFIG)
     set(CONFIG Release)
   endif()
-  set(prefix "${WORK_DIR}/prefix")
   file(REMOVE_RECURSE "${WORK_DIR}")  # start clean: nothing left over from an earlier run may help
   file(MAKE_DIRECTORY "${WORK_DIR}")
   unset(ENV{DESTDIR})                 # a DESTDIR from the caller would move the prefix
+endmacro()
+
+# out_of_tree_start(<label> <required -D variable>...): out_of_tree_prepare, then the install.
+macro(out_of_tree_start label)
+  out_of_tree_prepare("${label}" ${ARGN})
+  set(prefix "${WORK_DIR}/prefix")
   out_of_tree_step("install ${PHYSPLAN_BINARY_DIR} into ${prefix}"
                    ${CMAKE_COMMAND} --install "${PHYSPLAN_BINARY_DIR}" --prefix "${prefix}"
                    --config ${CONFIG})
@@ -60,4 +68,73 @@ function(out_of_tree_configure_args out source build)
     list(APPEND args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
   endif()
   set(${out} "${args}" PARENT_SCOPE)
+endfunction()
+
+# out_of_tree_check_report(<out folder> <planner> <runs>): <out>/results.jsonl holds <runs> runs
+# of <planner> on paper_a, each planned and replayed step by step (a run whose process failed has
+# no status and no steps checked), and the planner is in summary.md, runs.csv, the OMPL log
+# paper_a.log, figure_time.svg, index.html and run 0's tree picture.
+function(out_of_tree_check_report out planner runs)
+  file(STRINGS "${out}/results.jsonl" records)
+  set(mine 0)
+  foreach(record IN LISTS records)
+    string(JSON who GET "${record}" planner)
+    string(JSON status GET "${record}" status)
+    string(JSON steps_checked GET "${record}" steps_checked)
+    if(status STREQUAL "" OR steps_checked LESS_EQUAL 0)
+      message(FATAL_ERROR "${_oot_label}: a run in ${out} was not planned and replayed:\n"
+                          "${record}")
+    endif()
+    if(who STREQUAL planner)
+      math(EXPR mine "${mine} + 1")
+    endif()
+  endforeach()
+  if(NOT mine EQUAL runs)
+    message(FATAL_ERROR "${_oot_label}: ${out}/results.jsonl holds ${mine} runs of ${planner}; "
+                        "expected ${runs}")
+  endif()
+  foreach(file summary.md runs.csv paper_a.log figure_time.svg index.html)
+    if(NOT EXISTS "${out}/${file}")
+      message(FATAL_ERROR "${_oot_label}: no ${out}/${file}")
+    endif()
+    file(READ "${out}/${file}" text)
+    string(FIND "${text}" "${planner}" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "${_oot_label}: ${out}/${file} does not name ${planner}")
+    endif()
+  endforeach()
+  if(NOT EXISTS "${out}/pictures/tree_paper_a_${planner}.svg")
+    message(FATAL_ERROR "${_oot_label}: no tree picture of ${planner} in ${out}/pictures")
+  endif()
+endfunction()
+
+# out_of_tree_plugin(<physplan-bench> <plugin source> <run folder>): builds the plugin project
+# (tests/install/plugin: the planner my-rrt and the rule my-rule) against `prefix`, and runs it
+# in the given physplan-bench from <run folder>, next to rrt on paper_a under --rules
+# paper,my-rule; both planners are checked in the records and the report, and every run planned
+# with my-rule.
+function(out_of_tree_plugin bench source elsewhere)
+  set(build "${WORK_DIR}/plugin")
+  out_of_tree_configure_args(args "${source}" "${build}")
+  out_of_tree_step("configure the plugin" ${CMAKE_COMMAND} ${args})
+  out_of_tree_step("build the plugin" ${CMAKE_COMMAND} --build "${build}" --config ${CONFIG})
+  file(GLOB_RECURSE plugin "${build}/libmy_plugin.so")
+  if(NOT plugin)
+    message(FATAL_ERROR "${_oot_label}: the plugin built, but no libmy_plugin.so is in ${build}")
+  endif()
+  out_of_tree_step("run ${bench} --plugin ${plugin}: rrt and my-rrt on paper_a, 2 runs each"
+                   ${CMAKE_COMMAND} -E chdir "${elsewhere}" ${CMAKE_COMMAND} -E env
+                   --unset=PHYSPLAN_SCENES "${bench}" --plugin "${plugin}" --scenes paper_a
+                   --planners rrt,my-rrt --rules paper,my-rule --runs 2 --time-limit 10
+                   --workers 2 --out plugin-out)
+  set(out "${elsewhere}/plugin-out")
+  out_of_tree_check_report("${out}" my-rrt 2)
+  out_of_tree_check_report("${out}" rrt 2)
+  file(STRINGS "${out}/results.jsonl" with_rule REGEX "\"my-rule\":")
+  list(LENGTH with_rule with_rule)
+  if(NOT with_rule EQUAL 4)
+    message(FATAL_ERROR "${_oot_label}: ${with_rule} of the 4 runs in ${out} planned with my-rule")
+  endif()
+  message(STATUS "[${_oot_label}] plugin: 2 runs of my-rrt next to 2 of rrt, under the paper's "
+                 "rules and my-rule, replayed and reported")
 endfunction()

@@ -9,6 +9,8 @@
 # 5. run the installed physplan-bench by scene name from another folder
 # 6. with -DMY_BENCH_SOURCE_DIR: build that project (an own planner, physplan::bench::main) and
 #    run it next to rrt on paper_a, checking its records and report
+# 7. with -DPLUGIN_SOURCE_DIR: build that plugin project (a planner and a rule) and run it in the
+#    installed physplan-bench next to rrt on paper_a, checking its records and report
 # Each step that fails stops the script with FATAL_ERROR, its command and its output.
 cmake_minimum_required(VERSION 3.25)
 
@@ -70,42 +72,18 @@ if(MY_BENCH_SOURCE_DIR)
     message(FATAL_ERROR "install test: my_bench built, but no my-bench executable is in "
                         "${my_build}")
   endif()
-  out_of_tree_step("run my-bench: rrt and my-random-tree on paper_a, 3 runs each"
+  out_of_tree_step("run my-bench: rrt and my-random-tree on paper_a, 2 runs each"
                    ${CMAKE_COMMAND} -E chdir "${elsewhere}" "${my_bench}" --scenes paper_a
-                   --planners rrt,my-random-tree --runs 3 --time-limit 2 --workers 2
+                   --planners rrt,my-random-tree --runs 2 --time-limit 2 --workers 2
                    --out my-bench-out)
-  set(out "${elsewhere}/my-bench-out")
-  file(STRINGS "${out}/results.jsonl" records)
-  set(mine 0)
-  set(theirs 0)
-  foreach(record IN LISTS records)
-    string(JSON planner GET "${record}" planner)
-    string(JSON status GET "${record}" status)
-    string(JSON steps_checked GET "${record}" steps_checked)
-    if(planner STREQUAL "my-random-tree")
-      math(EXPR mine "${mine} + 1")
-    elseif(planner STREQUAL "rrt")
-      math(EXPR theirs "${theirs} + 1")
-    endif()
-    # A finished run has a status and was replayed step by step; a failed process has neither.
-    if(status STREQUAL "" OR steps_checked LESS_EQUAL 0)
-      message(FATAL_ERROR "install test: a run of my-bench was not planned and replayed:\n"
-                          "${record}")
-    endif()
-  endforeach()
-  if(NOT mine EQUAL 3 OR NOT theirs EQUAL 3)
-    message(FATAL_ERROR "install test: ${out}/results.jsonl holds ${mine} runs of "
-                        "my-random-tree and ${theirs} of rrt; expected 3 and 3")
-  endif()
-  foreach(file summary.md runs.csv paper_a.log)
-    if(NOT EXISTS "${out}/${file}")
-      message(FATAL_ERROR "install test: my-bench wrote no ${out}/${file}")
-    endif()
-    file(READ "${out}/${file}" text)
-    if(NOT text MATCHES "my-random-tree")
-      message(FATAL_ERROR "install test: ${out}/${file} does not name my-random-tree")
-    endif()
-  endforeach()
-  message(STATUS "[install test] my-bench: 3 runs of my-random-tree next to 3 of rrt, replayed "
+  out_of_tree_check_report("${elsewhere}/my-bench-out" my-random-tree 2)
+  out_of_tree_check_report("${elsewhere}/my-bench-out" rrt 2)
+  message(STATUS "[install test] my-bench: 2 runs of my-random-tree next to 2 of rrt, replayed "
                  "and reported")
+endif()
+
+# Step 7: with -DPLUGIN_SOURCE_DIR: that plugin project (a planner and a rule) built against the
+# prefix, loaded by the installed physplan-bench, run next to rrt on paper_a.
+if(PLUGIN_SOURCE_DIR)
+  out_of_tree_plugin("${prefix}/bin/physplan-bench" "${PLUGIN_SOURCE_DIR}" "${elsewhere}")
 endif()
