@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "physplan/bench/command_line.hpp"
+#include "physplan/bench/plugin.hpp"
 #include "physplan/bench/runner.hpp"
 #include "test_support.hpp"
 
@@ -23,6 +24,15 @@ using testing::text_of;
 std::string refusal(const std::vector<std::string>& args) {
   try {
     (void)parse_command_line(args);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string refusal_of_plugins(const std::vector<std::string>& args) {
+  try {
+    (void)plugin_arguments(args);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -47,6 +57,32 @@ TEST(CommandLine, RefusesAPlannerOrSceneGivenTwice) {
       contains(refusal({"--planners", "kpiece,kpiece"}), "planner 'kpiece' is given twice"));
   EXPECT_TRUE(
       contains(refusal({"--scenes", "paper_a,paper_b,paper_a"}), "scene 'paper_a' is given twice"));
+}
+
+TEST(CommandLine, ReadsRulesAndPlugins) {
+  EXPECT_EQ(parsed({}).rule_names, std::vector<std::string>{"paper"});
+  EXPECT_EQ(parsed({"--rules", "in-bounds,free-push"}).rule_names,
+            (std::vector<std::string>{"in-bounds", "free-push"}));
+  EXPECT_TRUE(contains(refusal({"--rules", "paper,my-rule"}),
+                       "--rules: unknown rule 'my-rule'; known: paper, axis-only"));
+  EXPECT_TRUE(contains(refusal({"--rules", "paper", "--no-rules"}),
+                       "--rules 'paper' and --no-rules: expected one of the two"));
+  // parse_command_line loads nothing: a plugin is recorded by its absolute path and hash.
+  const fs::path dir = scratch("plugin_flag");
+  std::ofstream(dir / "libx.so") << "not loaded here";
+  const Config c = parsed({"--plugin", (dir / "libx.so").string()});
+  ASSERT_EQ(c.plugins.size(), 1u);
+  EXPECT_EQ(c.plugins[0].file, fs::absolute(dir / "libx.so").string());
+  EXPECT_EQ(c.plugins[0].hash, content_hash((dir / "libx.so").string()));
+  EXPECT_TRUE(contains(refusal({"--plugin", (dir / "none.so").string()}), "none.so: no such file"));
+  EXPECT_TRUE(contains(
+      refusal({"--plugin", (dir / "libx.so").string(), "--plugin", (dir / "libx.so").string()}),
+      "libx.so: given twice"));
+  EXPECT_EQ(plugin_arguments({"--plugin", "a.so", "--runs", "2", "--plugin=b.so", "merge",
+                              "--plugin", "c.so"}),
+            (std::vector<std::string>{"a.so", "b.so"}));
+  EXPECT_TRUE(contains(refusal_of_plugins({"--runs", "2", "--plugin"}),
+                       "--plugin: expected the path of a shared library"));
 }
 
 TEST(CommandLine, RefusesAnEmptyOutputFolder) {
@@ -189,6 +225,14 @@ TEST(Refusals, ResumeRefusesOtherPlannerSettingsObjectiveOrShard) {
   other = c;
   other.shard_count = 2;
   EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }), "another --shard"));
+  other = c;
+  other.rule_names = {"in-bounds"};
+  EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }),
+                       "other --rules (paper then, in-bounds now)"));
+  other = c;
+  other.plugins = {{"/somewhere/libmine.so", "0123"}};
+  EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }),
+                       "no --plugin /somewhere/libmine.so (content hash 0123)"));
 }
 
 TEST(Refusals, AMalformedConfigJsonIsNamedWithItsField) {
