@@ -2,12 +2,16 @@
 #include "physplan/knowledge/rule_registry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <mutex>
 #include <set>
 
 namespace physplan::knowledge {
 
 namespace {
+
+// What "paper" stands for, in the order of rules.hpp (and of RuleSet::paper_rules).
+constexpr std::array<std::string_view, 3> kPaperRuleNames{"axis-only", "in-bounds", "free-push"};
 
 struct Registry {
   std::mutex mutex;
@@ -66,21 +70,21 @@ bool has_rule(std::string_view name) {
 
 std::vector<std::string> expand_rule_names(const std::vector<std::string>& names,
                                            const std::string& what) {
-  check(!names.empty(), what + ": expected at least one rule (e.g. " + std::string(kPaperRules) +
-                            ")");
+  check(!names.empty(),
+        what + ": expected at least one rule (e.g. " + std::string(kPaperRules) + ")");
   std::vector<std::string> out;
   std::set<std::string> seen;
   const auto add = [&](const std::string& name) {
     check(seen.insert(name).second, what + ": rule '" + name + "' is given twice" +
-                                        (name == "axis-only" || name == "in-bounds" ||
-                                                 name == "free-push"
+                                        (std::find(kPaperRuleNames.begin(), kPaperRuleNames.end(),
+                                                   name) != kPaperRuleNames.end()
                                              ? " ('" + std::string(kPaperRules) + "' holds it)"
                                              : ""));
     out.push_back(name);
   };
   for (const std::string& name : names) {
     if (name == kPaperRules) {
-      for (const char* paper : {"axis-only", "in-bounds", "free-push"}) add(paper);
+      for (const std::string_view paper : kPaperRuleNames) add(std::string(paper));
       continue;
     }
     if (!has_rule(name)) {

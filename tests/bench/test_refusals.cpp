@@ -78,8 +78,8 @@ TEST(CommandLine, ReadsRulesAndPlugins) {
   EXPECT_TRUE(contains(
       refusal({"--plugin", (dir / "libx.so").string(), "--plugin", (dir / "libx.so").string()}),
       "libx.so: given twice"));
-  EXPECT_EQ(plugin_arguments({"--plugin", "a.so", "--runs", "2", "--plugin=b.so", "merge",
-                              "--plugin", "c.so"}),
+  EXPECT_EQ(plugin_arguments(
+                {"--plugin", "a.so", "--runs", "2", "--plugin=b.so", "merge", "--plugin", "c.so"}),
             (std::vector<std::string>{"a.so", "b.so"}));
   EXPECT_TRUE(contains(refusal_of_plugins({"--runs", "2", "--plugin"}),
                        "--plugin: expected the path of a shared library"));

@@ -39,10 +39,9 @@ TEST(RuleRegistry, PaperIsThePaperRulesInTheirOrder) {
 
 TEST(RuleRegistry, AnOwnRuleJoinsThePaperRules) {
   register_rule({"test-never", "rejects every step", [](const AbstractKnowledge&) {
-                   return make_rule("test-never", "rejects every step",
-                                    [](const InstantiatedKnowledge&) {
-                                      return Verdict::fail("never");
-                                    });
+                   return make_rule(
+                       "test-never", "rejects every step",
+                       [](const InstantiatedKnowledge&) { return Verdict::fail("never"); });
                  }});
   EXPECT_TRUE(has_rule("test-never"));
   physics::PushSystem system(
@@ -53,9 +52,8 @@ TEST(RuleRegistry, AnOwnRuleJoinsThePaperRules) {
   EXPECT_FALSE(set.is_state_valid(system.start(), {}));
   EXPECT_EQ(set.last_rejection().rule, "test-never");
   EXPECT_NE(refusal([] {
-              register_rule({"test-never", "again", [](const AbstractKnowledge&) {
-                               return in_bounds_rule();
-                             }});
+              register_rule({"test-never", "again",
+                             [](const AbstractKnowledge&) { return in_bounds_rule(); }});
             }).find("a rule named 'test-never' is already registered"),
             std::string::npos);
 }
@@ -66,15 +64,17 @@ TEST(RuleRegistry, RefusalsNameTheFlagAndTheKnownRules) {
                          "free-push"),
             std::string::npos)
       << unknown;
-  EXPECT_NE(refusal([] { expand_rule_names({"paper", "in-bounds"}, "--rules"); })
-                .find("--rules: rule 'in-bounds' is given twice ('paper' holds it)"),
+  EXPECT_NE(refusal([] {
+              expand_rule_names({"paper", "in-bounds"}, "--rules");
+            }).find("--rules: rule 'in-bounds' is given twice ('paper' holds it)"),
             std::string::npos);
   EXPECT_NE(refusal([] { expand_rule_names({}, "--rules"); }).find("expected at least one rule"),
             std::string::npos);
-  EXPECT_NE(refusal([] {
-              register_rule({"paper", "", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
-            }).find("names the paper's rules as a group"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal([] {
+        register_rule({"paper", "", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
+      }).find("names the paper's rules as a group"),
+      std::string::npos);
   // A factory whose rule has another name than its entry would count under the wrong name.
   register_rule({"test-misnamed", "", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
   physics::PushSystem system(

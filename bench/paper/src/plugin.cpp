@@ -48,7 +48,8 @@ std::string loading;  // the plugin being loaded, for the handler
 
 class RegistrarGuard {
  public:
-  explicit RegistrarGuard(const std::string& path) : previous_(std::set_terminate(registrar_failed)) {
+  explicit RegistrarGuard(const std::string& path)
+      : previous_(std::set_terminate(registrar_failed)) {
     loading = path;
   }
   ~RegistrarGuard() { std::set_terminate(previous_); }

@@ -172,8 +172,7 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
               "), which is not loaded now: add the same --plugin (a planner or rule of it would "
               "be missing, or another build of it would plan differently)");
   for (const PluginRef& p : now.plugins)
-    if (!loads(saved, p))
-      differs("no --plugin " + p.file + " (content hash " + p.hash + ")");
+    if (!loads(saved, p)) differs("no --plugin " + p.file + " (content hash " + p.hash + ")");
   std::vector<std::string> a, b;
   for (const SceneRef& s : saved.scenes) a.push_back(s.name);
   for (const SceneRef& s : now.scenes) b.push_back(s.name);
@@ -360,7 +359,8 @@ std::vector<std::string> merge_pictures(const std::vector<std::string>& dirs, co
     for (const fs::directory_entry& e : fs::directory_iterator(fs::path(dir) / "pictures", ec)) {
       const fs::path name = e.path().filename();
       if (!e.is_regular_file() || !copied.insert(name.string()).second) continue;
-      if (fs::exists(to / name) && fs::equivalent(e.path(), to / name, ec)) continue;  // merged in place
+      if (fs::exists(to / name) && fs::equivalent(e.path(), to / name, ec))
+        continue;  // merged in place
       fs::copy_file(e.path(), to / name, fs::copy_options::overwrite_existing, ec);
       if (ec) missing.push_back((to / name).string() + ": not copied (" + ec.message() + ")");
     }

@@ -20,7 +20,8 @@ std::unique_ptr<physplan::Planner> make_my_rrt(const physplan::Problem& problem,
   return std::make_unique<physplan::Rrt>(problem, s);
 }
 
-std::unique_ptr<physplan::knowledge::Rule> make_my_rule(const physplan::knowledge::AbstractKnowledge&) {
+std::unique_ptr<physplan::knowledge::Rule> make_my_rule(
+    const physplan::knowledge::AbstractKnowledge&) {
   return physplan::knowledge::make_rule(
       "my-rule", "the robot moves at most 100 length units in one step",
       [](const physplan::knowledge::InstantiatedKnowledge& now) {

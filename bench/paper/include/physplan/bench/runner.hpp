@@ -90,9 +90,9 @@ struct OutputIncomplete : std::runtime_error {
 /// (each run 0's tree picture is in the folder of the shard that ran it), and writes the report.
 /// Refused before any work: a folder without results.jsonl or config.json, configurations that
 /// differ but for the shard and --runs (scenes' content, planners, their settings, objective,
-/// limit, seed, rules, plugins by content), a run recorded twice with different outcomes, and an `out_dir` that already
-/// holds results unless `force`. A report file that cannot be written: OutputIncomplete, at the
-/// end.
+/// limit, seed, rules, plugins by content), a run recorded twice with different outcomes, and an
+/// `out_dir` that already holds results unless `force`. A report file that cannot be written:
+/// OutputIncomplete, at the end.
 void merge_results(const std::vector<std::string>& dirs, const std::string& out_dir,
                    std::ostream& log, bool force = false);
 
