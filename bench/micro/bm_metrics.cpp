@@ -3,7 +3,7 @@
 // trajectories, against the number of propagation steps.
 //
 //   Metric/<metric>/steps:<n>  one evaluation of action, power, smoothness, duration,
-//                              path_length, or summarize (all five) on a trajectory of n steps
+//                              path_length, or summarise (all five) on a trajectory of n steps
 //
 // The trajectory is synthetic and built before the timed loop: a point mass of 1 kg pushed by a
 // random force in [-10, 10] N per axis, held for 10 to 50 steps of 0.07 s (the paper scenes'
@@ -89,7 +89,7 @@ const int kRegistered = [] {
   register_metric("smoothness", pm::smoothness, benchmark::oN);
   register_metric("duration", pm::duration, benchmark::o1);
   register_metric("path_length", pm::path_length, benchmark::oN);
-  register_metric("summarize", pm::summarize, benchmark::oN);
+  register_metric("summarise", pm::summarise, benchmark::oN);
   return 0;
 }();
 

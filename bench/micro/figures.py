@@ -209,7 +209,7 @@ def physics(get):
 
 
 def metrics(get):
-    names = ("action", "power", "smoothness", "duration", "path_length", "summarize")
+    names = ("action", "power", "smoothness", "duration", "path_length", "summarise")
     if not get("Metric/action/steps:10000"):
         return
     print("\n| metric, trajectory of n steps | 10k | 100k | 1M | per step at 1M |")

@@ -10,15 +10,15 @@ void Goal::sample_metric(Rng& /*rng*/, MutableStateView /*key*/) const {
   throw std::logic_error("Goal::sample_metric: this goal cannot be sampled (check can_sample())");
 }
 
-BallGoal::BallGoal(std::vector<int> coords, std::vector<Real> center, Real radius,
+BallGoal::BallGoal(std::vector<int> coords, std::vector<Real> centre, Real radius,
                    std::vector<int> metric_axes, int metric_dimension)
     : coords_(std::move(coords)),
-      center_(std::move(center)),
+      centre_(std::move(centre)),
       radius_(radius),
       metric_axes_(std::move(metric_axes)),
       metric_dimension_(metric_dimension) {
   check(!coords_.empty(), "BallGoal: expected at least one coordinate");
-  check(center_.size() == coords_.size(), "BallGoal: center must have one value per coordinate");
+  check(centre_.size() == coords_.size(), "BallGoal: centre must have one value per coordinate");
   check(metric_axes_.size() == coords_.size(),
         "BallGoal: metric_axes must have one axis per coordinate");
   check(radius_ > 0.0, "BallGoal.radius = " + std::to_string(radius_) + ": expected > 0");
@@ -30,7 +30,7 @@ BallGoal::BallGoal(std::vector<int> coords, std::vector<Real> center, Real radiu
 Real BallGoal::distance(StateView x) const {
   Real sum = 0.0;
   for (std::size_t i = 0; i < coords_.size(); ++i) {
-    const Real d = x[coords_[i]] - center_[i];
+    const Real d = x[coords_[i]] - centre_[i];
     sum += d * d;
   }
   return std::max(0.0, std::sqrt(sum) - radius_);
@@ -44,7 +44,7 @@ void BallGoal::sample_metric(Rng& rng, MutableStateView key) const {
     Real sum = 0.0;
     for (std::size_t i = 0; i < k; ++i) {
       const Real offset = rng.uniform(-radius_, radius_);
-      key[metric_axes_[i]] = center_[i] + offset;
+      key[metric_axes_[i]] = centre_[i] + offset;
       sum += offset * offset;
     }
     if (sum <= radius_ * radius_) return;

@@ -338,7 +338,7 @@ int KdTreeNearest::depth_below(Index node) const {
   return 1 + std::max(depth_below(n.left), depth_below(n.right));
 }
 
-std::unique_ptr<NearestNeighbors> make_nearest(NearestKind kind, int dimension) {
+std::unique_ptr<NearestNeighbours> make_nearest(NearestKind kind, int dimension) {
   switch (kind) {
     case NearestKind::kLinear: return std::make_unique<LinearNearest>(dimension);
     case NearestKind::kKdTree: return std::make_unique<KdTreeNearest>(dimension);

@@ -71,7 +71,7 @@ Real measure(Objective objective, const Trajectory& t) {
   throw std::invalid_argument("metrics::measure: unknown objective");
 }
 
-Summary summarize(const Trajectory& t) {
+Summary summarise(const Trajectory& t) {
   return {action(t), power(t), smoothness(t), work(t), duration(t), path_length(t), t.segments()};
 }
 

@@ -142,7 +142,7 @@ std::vector<RunRecord> sample_records() {
 // --- The statistics ---------------------------------------------------------------------------
 
 TEST(ReportSummary, CountsSuccessExactAndApproximateApart) {
-  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const BenchmarkSummary s = summarise(sample_config("unused"), sample_records());
   const CellSummary* rrt = s.find("paper_a", "rrt");
   ASSERT_NE(rrt, nullptr);
   EXPECT_EQ(rrt->runs, 4);
@@ -162,7 +162,7 @@ TEST(ReportSummary, CountsSuccessExactAndApproximateApart) {
 }
 
 TEST(ReportSummary, MetricsOverSuccessfulRunsTimeAllCappedAtTheLimit) {
-  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const BenchmarkSummary s = summarise(sample_config("unused"), sample_records());
   const CellSummary& rrt = *s.find("paper_a", "rrt");
   EXPECT_EQ(rrt.stats.at(Metric::kTime).n, 3);
   EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kTime).mean, 6.0);
@@ -181,7 +181,7 @@ TEST(ReportSummary, MetricsOverSuccessfulRunsTimeAllCappedAtTheLimit) {
 }
 
 TEST(ReportSummary, OverallPoolsEveryScene) {
-  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const BenchmarkSummary s = summarise(sample_config("unused"), sample_records());
   const CellSummary* kpiece = s.find(kOverall, "kpiece");
   ASSERT_NE(kpiece, nullptr);
   EXPECT_EQ(kpiece->runs, 8);
@@ -437,7 +437,7 @@ TEST(RunsCsv, OneRowPerRunWithEveryFieldButTheControls) {
 TEST(Figures, AreSvgDocumentsOnePerMetric) {
   TempDir dir("figures");
   const std::vector<std::string> files = write_figures(
-      summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(), "mm");
+      summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str(), "mm");
   ASSERT_EQ(files.size(), 8u);
   for (const char* name : {"time", "time_distribution", "success_over_time", "cost_over_time",
                            "success", "action", "power", "smoothness"}) {
@@ -463,7 +463,7 @@ TEST(Figures, AreSvgDocumentsOnePerMetric) {
 
 TEST(Figures, PlannerWithoutSuccessGetsNoBarButANote) {
   TempDir dir("nobar");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   for (const char* name : {"success", "action", "power", "smoothness"}) {
     const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
     EXPECT_EQ(count_of(svg, R"(data-planner="est")"), 0) << name;
@@ -480,7 +480,7 @@ TEST(Figures, PlannerWithoutSuccessGetsNoBarButANote) {
 
 TEST(Figures, TimeAxisIsLogarithmicAndShowsTheLimitWhenRunsFail) {
   TempDir dir("timeaxis");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   const std::string time = read(dir.file("figure_time.svg"));
   EXPECT_NE(time.find("planning time [s], log scale"), std::string::npos);
   // Times 1 to 10 s (12.5 capped at the limit): one decade, labelled 1 and 10, with the limit.
@@ -496,7 +496,7 @@ TEST(Figures, TimeAxisIsLogarithmicAndShowsTheLimitWhenRunsFail) {
       fast.push_back(r);
     }
   TempDir fast_dir("timeaxis_fast");
-  write_figures(summarize(sample_config(fast_dir.str()), fast), fast, fast_dir.str());
+  write_figures(summarise(sample_config(fast_dir.str()), fast), fast, fast_dir.str());
   const std::string fast_time = read(fast_dir.file("figure_time.svg"));
   EXPECT_NE(fast_time.find("no run came near it"), std::string::npos);
   EXPECT_EQ(fast_time.find("stroke-dasharray=\"6 3\""), std::string::npos);
@@ -506,7 +506,7 @@ TEST(Figures, TimeAxisIsLogarithmicAndShowsTheLimitWhenRunsFail) {
 
 TEST(Figures, DistributionHasABoxPerCellOverEveryRun) {
   TempDir dir("distribution");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   const std::string svg = read(dir.file("figure_time_distribution.svg"));
   EXPECT_EQ(count_of(svg, R"(class="box")"), 6);  // 2 scenes x 3 planners
   EXPECT_EQ(count_of(svg, R"(data-runs="4")"), 6);
@@ -517,7 +517,7 @@ TEST(Figures, DistributionHasABoxPerCellOverEveryRun) {
 
 TEST(Figures, SuccessOverTimeEndsAtEachPlannersShare) {
   TempDir dir("overtime");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   const std::string svg = read(dir.file("figure_success_over_time.svg"));
   EXPECT_EQ(count_of(svg, R"(class="success-curve")"), 9);  // paper_a, paper_b, overall
   for (const char* group : {"paper_a", "paper_b", "overall"}) {
@@ -530,7 +530,7 @@ TEST(Figures, SuccessOverTimeEndsAtEachPlannersShare) {
 
 TEST(Figures, CostOverTimeEndsAtEachPlannersMedianBestCost) {
   TempDir dir("costovertime");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(),
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str(),
                 "mm");
   const std::string svg = read(dir.file("figure_cost_over_time.svg"));
   // Per scene: KPIECE's median 11.5 at the limit (four runs, 10..13), RRT's 35 (20, 30, 40 and

@@ -71,7 +71,7 @@ TEST(Metrics, TwoSegmentCaseByHand) {
   EXPECT_NEAR(action(t), 1.0 * 0.5 * 0.125 + 1.0 * 0.5 * 0.125, 1e-12);
   // Power: (+1)(+0.125)/0.5 + (-1)(+0.125)/0.5 = 0.
   EXPECT_NEAR(power(t), 0.0, 1e-12);
-  EXPECT_EQ(summarize(t).segments, 2);
+  EXPECT_EQ(summarise(t).segments, 2);
   // The one force switch (delta a = 2 m/s^2, at a sample) is the only jerk. Past the switch
   // p_k = q(k) + (delta a dt^2 / 2) (k - s)^2 with q quadratic, so the third difference is
   // nonzero in exactly two windows, each giving jerk delta a / (2 dt):
@@ -82,7 +82,7 @@ TEST(Metrics, TwoSegmentCaseByHand) {
   // Work counts the braking as spent where power cancels it: each segment's force does
   // |F| eps = 0.125 of work, pushing along the motion, then against it.
   EXPECT_NEAR(work(t), 0.125 + 0.125, 1e-12);
-  EXPECT_EQ(summarize(t).work, work(t));
+  EXPECT_EQ(summarise(t).work, work(t));
 }
 
 // A planner's cost of a path, summed segment by segment over what its propagation produced

@@ -221,8 +221,8 @@ TEST(Sst, RegistryTakesTheObjectiveAndRejectsPowerSayingWhy) {
   PointMassSystem system(point_mass::open_field());
   const auto planner = make_planner("sst", system.problem(), {{"objective", "smoothness"}});
   EXPECT_EQ(dynamic_cast<const Sst&>(*planner).settings().objective, Objective::kSmoothness);
-  EXPECT_TRUE(planner_entry("sst").optimizes);
-  EXPECT_FALSE(planner_entry("rrt").optimizes);
+  EXPECT_TRUE(planner_entry("sst").optimises);
+  EXPECT_FALSE(planner_entry("rrt").optimises);
   try {
     make_planner("sst", system.problem(), {{"objective", "power"}});
     ADD_FAILURE() << "objective power was accepted";

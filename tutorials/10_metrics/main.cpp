@@ -32,7 +32,7 @@ namespace {
 // [tutorial:print]
 // The criteria of one trajectory, in the units of its scene (L: metres or millimetres).
 void print_summary(const metrics::Trajectory& t, const char* L) {
-  const metrics::Summary s = metrics::summarize(t);
+  const metrics::Summary s = metrics::summarise(t);
   std::printf("  %d segments, %d steps of %.2f s, every step valid on replay: %s\n", s.segments,
               t.steps(), t.dt, t.all_steps_valid ? "yes" : "no");
   std::printf("  duration    %10.2f s\n", s.duration);

@@ -111,9 +111,9 @@ int main() {
   // [/tutorial:records]
 
   // [tutorial:summary]
-  // summarize() groups the records into cells (scene x planner, and "overall"): the numbers of
+  // summarise() groups the records into cells (scene x planner, and "overall"): the numbers of
   // summary.md's tables, with their 95 % intervals.
-  const bench::BenchmarkSummary summary = bench::summarize(config, records);
+  const bench::BenchmarkSummary summary = bench::summarise(config, records);
   std::printf("\nper planner on paper_a (as in summary.md's tables):\n");
   for (const std::string& planner : config.planners) {
     const bench::CellSummary& c = *summary.find("paper_a", planner);

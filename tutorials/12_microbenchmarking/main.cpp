@@ -53,8 +53,8 @@ physplan::StateView key(const std::vector<Real>& keys, std::int64_t i) {
 }
 
 // A nearest-neighbour structure holding the first n keys, as a tree of n nodes would.
-std::unique_ptr<physplan::NearestNeighbors> build(NearestKind kind, const std::vector<Real>& keys,
-                                                  std::int64_t n) {
+std::unique_ptr<physplan::NearestNeighbours> build(NearestKind kind, const std::vector<Real>& keys,
+                                                   std::int64_t n) {
   auto nn = physplan::make_nearest(kind, kDim);
   for (std::int64_t i = 0; i < n; ++i) nn->add(key(keys, i), static_cast<Index>(i));
   return nn;

@@ -140,7 +140,7 @@ int main() {
         iterations[k].push_back(static_cast<Real>(ok ? r.counters.iterations : kBudget));
         if (!ok) continue;
         ++solved;
-        const metrics::Summary m = metrics::summarize(metrics::record(system.problem(), r.path));
+        const metrics::Summary m = metrics::summarise(metrics::record(system.problem(), r.path));
         durations[k].push_back(m.duration);
       }
       const metrics::Rate rate = metrics::success_rate(solved, kSeeds);

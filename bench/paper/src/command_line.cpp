@@ -75,7 +75,7 @@ double seconds(const std::string& flag, const std::string& text) {
 std::string default_planners() {
   std::string names;
   for (const std::string& name : planner_names())
-    if (name.rfind("my-", 0) != 0 && !planner_entry(name).optimizes)
+    if (name.rfind("my-", 0) != 0 && !planner_entry(name).optimises)
       names += (names.empty() ? "" : ",") + name;
   return names;
 }

@@ -153,7 +153,7 @@ void write_ompl_log(const Config& config, const std::string& scene,
     } catch (const std::exception&) {
       // Without the file the log loses the scene's planning defaults, nothing else.
     }
-  const BenchmarkSummary summary = summarize(config, mine);
+  const BenchmarkSummary summary = summarise(config, mine);
   std::vector<std::string> planners;
   for (const std::string& p : summary.planners)
     if (summary.find(scene, p) != nullptr) planners.push_back(p);

@@ -157,7 +157,7 @@ void write_report(const Config& config, const std::vector<RunRecord>& records,
     throw std::runtime_error("physplan-bench report: cannot create the output folder '" + dir +
                              "'" + (error ? ": " + error.message() : ""));
 
-  const BenchmarkSummary summary = summarize(config, records);
+  const BenchmarkSummary summary = summarise(config, records);
   const std::vector<SceneInfo> scenes = load_scene_infos(config, summary.scenes);
   const std::string length_unit = common_length_unit(scenes);
   // Every file is attempted; those that cannot be written are named together at the end.

@@ -59,7 +59,7 @@ std::vector<RunRecord::CostSample> best_cost_over_time(const PlannerResult& resu
 
 ParameterMap planner_settings(const Config& config, const std::string& planner) {
   ParameterMap p = config.planner_settings;
-  if (has_planner(planner) && planner_entry(planner).optimizes) p["objective"] = config.objective;
+  if (has_planner(planner) && planner_entry(planner).optimises) p["objective"] = config.objective;
   return p;
 }
 
@@ -137,7 +137,7 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   if (!path.empty()) {
     const metrics::Trajectory replayed = metrics::trajectory(path, executed);
     replayed_cost = metrics::measure(parse_objective(config.objective, "objective"), replayed);
-    const metrics::Summary m = metrics::summarize(replayed);
+    const metrics::Summary m = metrics::summarise(replayed);
     r.action = m.action;
     r.power = m.power;
     r.smoothness = m.smoothness;

@@ -43,7 +43,7 @@ std::optional<double> metric_value(const RunRecord& run, Metric metric, double t
   return std::nullopt;
 }
 
-// --- Summarize ----------------------------------------------------------------------------------
+// --- Summarise ----------------------------------------------------------------------------------
 
 using Runs = std::vector<const RunRecord*>;
 
@@ -80,7 +80,7 @@ std::string counter_text(const std::map<std::string, std::int64_t>& counter,
 
 namespace {
 
-CellSummary summarize_cell(const std::string& scene, const std::string& planner, const Runs& runs,
+CellSummary summarise_cell(const std::string& scene, const std::string& planner, const Runs& runs,
                            double time_limit) {
   CellSummary c;
   c.scene = scene;
@@ -121,7 +121,7 @@ const CellSummary* BenchmarkSummary::find(const std::string& scene,
   return nullptr;
 }
 
-BenchmarkSummary summarize(const Config& config, const std::vector<RunRecord>& records) {
+BenchmarkSummary summarise(const Config& config, const std::vector<RunRecord>& records) {
   BenchmarkSummary s;
   s.time_limit = config.time_limit;
   s.objective = config.objective;
@@ -141,11 +141,11 @@ BenchmarkSummary summarize(const Config& config, const std::vector<RunRecord>& r
   for (const std::string& scene : s.scenes)
     for (const std::string& planner : s.planners) {
       const Runs runs = runs_of(records, scene, planner);
-      if (!runs.empty()) s.cells.push_back(summarize_cell(scene, planner, runs, s.time_limit));
+      if (!runs.empty()) s.cells.push_back(summarise_cell(scene, planner, runs, s.time_limit));
     }
   for (const std::string& planner : s.planners) {
     const Runs runs = runs_of(records, kOverall, planner);
-    if (!runs.empty()) s.cells.push_back(summarize_cell(kOverall, planner, runs, s.time_limit));
+    if (!runs.empty()) s.cells.push_back(summarise_cell(kOverall, planner, runs, s.time_limit));
   }
   return s;
 }

@@ -31,9 +31,9 @@ class Goal {
 /// other axes of a sampled key are set to `other_axes` (e.g. zero velocity).
 class BallGoal final : public Goal {
  public:
-  /// coords: which state coordinates; center: the goal point in those coordinates; radius > 0.
+  /// coords: which state coordinates; centre: the goal point in those coordinates; radius > 0.
   /// metric_axes: where those coordinates sit in the metric key; metric_dimension: key length.
-  BallGoal(std::vector<int> coords, std::vector<Real> center, Real radius,
+  BallGoal(std::vector<int> coords, std::vector<Real> centre, Real radius,
            std::vector<int> metric_axes, int metric_dimension);
 
   Real distance(StateView x) const override;
@@ -42,13 +42,13 @@ class BallGoal final : public Goal {
 
   /// The goal point and the ball's radius.
   ///@{
-  const std::vector<Real>& center() const { return center_; }
+  const std::vector<Real>& centre() const { return centre_; }
   Real radius() const { return radius_; }
   ///@}
 
  private:
   std::vector<int> coords_;
-  std::vector<Real> center_;
+  std::vector<Real> centre_;
   Real radius_;
   std::vector<int> metric_axes_;
   int metric_dimension_;

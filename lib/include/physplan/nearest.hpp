@@ -20,9 +20,9 @@
 namespace physplan {
 
 /// Nearest-neighbour search over keys of one dimension, each stored under an id.
-class NearestNeighbors {
+class NearestNeighbours {
  public:
-  virtual ~NearestNeighbors() = default;
+  virtual ~NearestNeighbours() = default;
   /// The structure's name ("linear", "kdtree"), for benchmarks and messages.
   virtual std::string_view name() const = 0;
   /// Adds `key` (dimension() values, copied) under the caller's id.
@@ -42,7 +42,7 @@ class NearestNeighbors {
 };
 
 /// The reference structure: every query scans every key.
-class LinearNearest final : public NearestNeighbors {
+class LinearNearest final : public NearestNeighbours {
  public:
   /// Keys of `dimension` values.
   explicit LinearNearest(int dimension) : dim_(dimension) {}
@@ -87,7 +87,7 @@ class LinearNearest final : public NearestNeighbors {
 /// rebuild is larger than any before it). Memory: about 40 B a key of dimension 2 and 67 B of
 /// dimension 4 in use (the key and id in a bucket that is 8 to 16 full, two nodes and their
 /// boxes per bucket), up to twice that reserved.
-class KdTreeNearest final : public NearestNeighbors {
+class KdTreeNearest final : public NearestNeighbours {
  public:
   /// Keys of `dimension` values.
   explicit KdTreeNearest(int dimension);
@@ -166,6 +166,6 @@ class KdTreeNearest final : public NearestNeighbors {
 /// Which structure make_nearest() builds.
 enum class NearestKind { kLinear, kKdTree };
 /// A nearest-neighbour structure of that kind for keys of `dimension` values.
-std::unique_ptr<NearestNeighbors> make_nearest(NearestKind kind, int dimension);
+std::unique_ptr<NearestNeighbours> make_nearest(NearestKind kind, int dimension);
 
 }  // namespace physplan

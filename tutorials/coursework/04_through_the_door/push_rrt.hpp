@@ -61,8 +61,8 @@ class PushRrt final : public physplan::Planner {
 
   PushRrtSettings settings_;
   physplan::Tree tree_;
-  std::unique_ptr<physplan::NearestNeighbors> nearest_;  // metric keys of the tree's nodes
-  Index best_node_ = physplan::kNoIndex;                 // the node nearest the goal so far
+  std::unique_ptr<physplan::NearestNeighbours> nearest_;  // metric keys of the tree's nodes
+  Index best_node_ = physplan::kNoIndex;                  // the node nearest the goal so far
   Real best_distance_ = 0.0;
   // Scratch, sized once: metric points (x_rand_, key_), states (x_new_, x_try_), controls.
   std::vector<Real> x_rand_, key_, x_new_, x_try_, u_, u_try_;

@@ -58,6 +58,6 @@ struct Summary {
   int segments = 0;  ///< path segments
 };
 /// The Summary of `t`.
-Summary summarize(const Trajectory& t);
+Summary summarise(const Trajectory& t);
 
 }  // namespace physplan::metrics

@@ -18,7 +18,7 @@
 ///   Path: the pieces of one control are joined back into one segment (path_to()).
 ///
 /// Deviations from the paper:
-///   - OMPL's, which we follow: one level of discretization (the paper has several); scores
+///   - OMPL's, which we follow: one level of discretisation (the paper has several); scores
 ///     start at 1 / (goal distance + 1e-3), change only by the two factors; recency 1 + log I;
 ///     the goal bias of step 1; a motion is expanded from its end state.
 ///   - Ours: a piece whose control has not run min_control_steps adds coverage but is never

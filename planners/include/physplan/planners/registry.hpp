@@ -113,7 +113,7 @@ struct PlannerEntry {
   PlannerFactory make;
   /// An optimising (anytime) planner: it takes the setting "objective" (physplan/cost.hpp) and
   /// improves its solution until the budget ends, instead of stopping at the first.
-  bool optimizes = false;
+  bool optimises = false;
 };
 
 /// Adds a planner; throws if the name is taken.

@@ -68,7 +68,7 @@ class Rrt final : public Planner {
 
   RrtSettings settings_;
   Tree tree_;
-  std::unique_ptr<NearestNeighbors> nearest_;
+  std::unique_ptr<NearestNeighbours> nearest_;
   Index best_node_ = kNoIndex;  ///< the node nearest the goal so far
   Real best_distance_ = 0.0;
   // Scratch space, sized once: no allocation inside step().

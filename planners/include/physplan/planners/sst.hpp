@@ -177,7 +177,7 @@ class Sst final : public Planner {
   /// Witnesses: their keys, their metric parts in witnesses_ (for the selection; for step 5 as
   /// well when there are no surroundings), their whole keys in rivals_ (for step 5), and their
   /// representatives.
-  std::unique_ptr<NearestNeighbors> witnesses_, rivals_;
+  std::unique_ptr<NearestNeighbours> witnesses_, rivals_;
   std::vector<Real> witness_keys_;
   std::vector<Index> representative_;
   Index best_node_ = kNoIndex;

@@ -54,7 +54,7 @@ struct RunOutcome {
 };
 
 /// The settings `planner` is given besides its seed and the scene's goal bias: the
-/// configuration's planner_settings, and for an optimising planner (PlannerEntry::optimizes)
+/// configuration's planner_settings, and for an optimising planner (PlannerEntry::optimises)
 /// the configuration's objective.
 ParameterMap planner_settings(const Config& config, const std::string& planner);
 

@@ -87,6 +87,6 @@ struct BenchmarkSummary {
 };
 
 /// Statistics of the records, grouped (Config gives the orders and the time limit).
-BenchmarkSummary summarize(const Config& config, const std::vector<RunRecord>& records);
+BenchmarkSummary summarise(const Config& config, const std::vector<RunRecord>& records);
 
 }  // namespace physplan::bench

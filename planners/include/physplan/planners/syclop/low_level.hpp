@@ -70,7 +70,7 @@ class LowLevelRrt final : public LowLevel {
 
  private:
   LowLevelContext context_;
-  std::unique_ptr<NearestNeighbors> nearest_;
+  std::unique_ptr<NearestNeighbours> nearest_;
   std::vector<Real> x_rand_, key_;
 };
 
