@@ -610,12 +610,14 @@ TEST(Pictures, PlannersKeepTheirColoursAndNames) {
 TEST(Pictures, ReplayChainsTheSegmentsFromTheStart) {
   const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
   const Replay r = replay(scene, kPushControls, kPushSteps);
-  EXPECT_TRUE(r.complete);
-  EXPECT_EQ(r.steps(), 120);
-  EXPECT_EQ(r.segment_end, (std::vector<int>{20, 70, 120}));
-  EXPECT_NEAR(r.state(0)[0], -84.24, 1e-9);
+  EXPECT_TRUE(r.complete());
+  EXPECT_EQ(r.steps_requested, 120);
+  const Execution& e = r.execution;
+  EXPECT_EQ(e.steps(), 120);
+  EXPECT_EQ(e.segment_end, (std::vector<int>{20, 70, 120}));
+  EXPECT_NEAR(e.state(0)[0], -84.24, 1e-9);
   // a = 10 units/s^2 under ODE's semi-implicit Euler: x_n = x_0 + a dt^2 n (n + 1) / 2.
-  EXPECT_NEAR(r.state(20)[0], -84.24 + 10.0 * 0.07 * 0.07 * 20 * 21 / 2, 1e-6);
+  EXPECT_NEAR(e.state(20)[0], -84.24 + 10.0 * 0.07 * 0.07 * 20 * 21 / 2, 1e-6);
   EXPECT_THROW(replay(scene, {1.0}, {10}), std::invalid_argument);
 }
 
@@ -655,10 +657,11 @@ TEST(Pictures, SolutionShowsTreePathStartAndGoal) {
   TempDir dir("solution");
   const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
   const Replay r = replay(scene, kPushControls, kPushSteps);
-  Tree tree(r.state_dimension, 2);
-  Index parent = tree.add_root(r.state(0));
+  const Execution& e = r.execution;
+  Tree tree(e.dimension, 2);
+  Index parent = tree.add_root(e.state(0));
   for (std::size_t i = 0; i < kPushSteps.size(); ++i)
-    parent = tree.add(parent, r.state(r.segment_end[i]),
+    parent = tree.add(parent, e.state(e.segment_end[i]),
                       ControlView(kPushControls.data() + 2 * i, 2), kPushSteps[i]);
   draw_solution(scene, &tree, &r, dir.file("s.svg"), {"KPIECE on paper_a", "#d62728"});
   const std::string svg = read(dir.file("s.svg"));

@@ -49,10 +49,10 @@ int scene_state_dimension(const physics::Scene& scene) {
 
 void check_fits(const physics::Scene& scene, const Replay& r, const char* who) {
   const int dim = scene_state_dimension(scene);
-  check(r.state_dimension == dim && r.body_offset.size() == scene.bodies.size(),
+  check(r.execution.dimension == dim && r.body_offset.size() == scene.bodies.size(),
         fmt::format("{}: the solution's states have {} numbers for {} bodies, the scene's have {} "
                     "for {}",
-                    who, r.state_dimension, r.body_offset.size(), dim, scene.bodies.size()));
+                    who, r.execution.dimension, r.body_offset.size(), dim, scene.bodies.size()));
 }
 
 Svg canvas_for(const physics::Scene& scene) {
@@ -65,9 +65,9 @@ void draw_title(Svg& svg, const physics::Scene& scene, const std::string& title)
            13, "");
 }
 
-std::vector<std::pair<Real, Real>> robot_trace(const Replay& r) {
+std::vector<std::pair<Real, Real>> robot_trace(const Execution& e) {
   std::vector<std::pair<Real, Real>> points;
-  for (int k = 0; k <= r.steps(); ++k) points.emplace_back(r.state(k)[0], r.state(k)[1]);
+  for (int k = 0; k <= e.steps(); ++k) points.emplace_back(e.state(k)[0], e.state(k)[1]);
   return points;
 }
 
@@ -119,15 +119,15 @@ void draw_solution(const physics::Scene& scene, const physplan::Tree* tree, cons
   if (!has_solution) {
     caption += " · no solution";
   } else {
-    const Replay& r = *solution;
-    svg.polyline(robot_trace(r), fmt::format(R"(stroke="{}" stroke-width="3")", xml_escape(tint)));
-    svg.circle(r.state(0)[0], r.state(0)[1], 1.8, fmt::format(R"(fill="{}")", xml_escape(tint)));
-    for (int end : r.segment_end)
-      svg.circle(r.state(end)[0], r.state(end)[1], 1.8,
+    const Execution& e = solution->execution;
+    svg.polyline(robot_trace(e), fmt::format(R"(stroke="{}" stroke-width="3")", xml_escape(tint)));
+    svg.circle(e.state(0)[0], e.state(0)[1], 1.8, fmt::format(R"(fill="{}")", xml_escape(tint)));
+    for (int end : e.segment_end)
+      svg.circle(e.state(end)[0], e.state(end)[1], 1.8,
                  fmt::format(R"(fill="{}")", xml_escape(tint)));
-    const StateView last = r.state(r.steps());
+    const StateView last = e.final_state();
     for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
-      const int offset = r.body_offset[b];
+      const int offset = solution->body_offset[b];
       if (offset < 0) continue;
       const physics::BodySpec& body = scene.bodies[b];
       const double x = last[offset], y = last[offset + 1];
@@ -136,13 +136,13 @@ void draw_solution(const physics::Scene& scene, const physplan::Tree* tree, cons
           svg, body, x, y, yaw_of(last, offset),
           physics::body_style(body.category, R"(fill-opacity="0.35" stroke-dasharray="3 2")"));
     }
-    caption += fmt::format(" · solution: {} segments, {:.1f} s", r.segment_end.size(),
-                           r.steps_requested * r.dt);
-    if (!r.complete) caption += " (the replay stopped at an invalid step)";
+    caption += fmt::format(" · solution: {} segments, {:.1f} s", e.segment_end.size(),
+                           solution->steps_requested * e.dt);
+    if (!solution->complete()) caption += " (the replay stopped at an invalid step)";
   }
-  svg.circle(has_solution ? solution->state(0)[0] : scene.robot.start.x(),
-             has_solution ? solution->state(0)[1] : scene.robot.start.y(), scene.robot.radius,
-             physics::robot_style());
+  svg.circle(has_solution ? solution->execution.state(0)[0] : scene.robot.start.x(),
+             has_solution ? solution->execution.state(0)[1] : scene.robot.start.y(),
+             scene.robot.radius, physics::robot_style());
   draw_title(svg, scene, style.title);
   svg.text(scene.bounds.x[0] - kMarginUnits + 4.0,
            scene.bounds.y[0] - kMarginUnits - kCaptionUnits + 5.0, caption, 11, R"(fill="#444")");
@@ -170,21 +170,22 @@ AnimationInfo write_animation(const physics::Scene& scene, const Replay& r, cons
                               const PictureStyle& style) {
   check(!r.empty(), "write_animation: expected a re-simulated solution, got none");
   check_fits(scene, r, "write_animation");
-  AnimationInfo info{r.steps(), r.steps() * r.dt, r.complete};
+  const Execution& e = r.execution;
+  AnimationInfo info{e.steps(), e.steps() * e.dt, r.complete()};
 
   // Keyframes: every `stride`-th step and the last one, then the hold.
-  const int stride = std::max(1, (r.steps() + kMaxKeyframes - 1) / kMaxKeyframes);
+  const int stride = std::max(1, (e.steps() + kMaxKeyframes - 1) / kMaxKeyframes);
   std::vector<int> frames;
-  for (int k = 0; k < r.steps(); k += stride) frames.push_back(k);
-  frames.push_back(r.steps());
+  for (int k = 0; k < e.steps(); k += stride) frames.push_back(k);
+  frames.push_back(e.steps());
   const double loop_seconds = info.duration + kHoldSeconds;
   std::string key_times;
-  for (int k : frames) key_times += fmt::format("{:.5f};", k * r.dt / loop_seconds);
+  for (int k : frames) key_times += fmt::format("{:.5f};", k * e.dt / loop_seconds);
   key_times += "1";
 
   Svg svg = canvas_for(scene);
   physics::draw_scene(svg, scene, physics::SceneLayers{false, false, nullptr});
-  svg.polyline(robot_trace(r), fmt::format(R"(stroke="{}" stroke-width="1" stroke-opacity="0.5")",
+  svg.polyline(robot_trace(e), fmt::format(R"(stroke="{}" stroke-width="1" stroke-opacity="0.5")",
                                            scene_colour::kRobot));
 
   // One translating group per moving participant (robot: slot offset 0), with a rotating group
@@ -195,7 +196,7 @@ AnimationInfo write_animation(const physics::Scene& scene, const Replay& r, cons
     std::vector<std::string> positions, angles;
     double previous_yaw = 0.0;
     for (std::size_t f = 0; f < frames.size(); ++f) {
-      const StateView x = r.state(frames[f]);
+      const StateView x = e.state(frames[f]);
       positions.push_back(fmt::format("{},{}", f2(svg.px(x[offset])), f2(svg.py(x[offset + 1]))));
       const double raw_yaw = yaw_of(x, offset);
       previous_yaw =
@@ -244,8 +245,8 @@ AnimationInfo write_animation(const physics::Scene& scene, const Replay& r, cons
                       info.duration / loop_seconds, f2(bar_width_px), f2(bar_width_px)));
   std::string caption = fmt::format("{:.1f} s, real time, looping", info.duration);
   if (stride > 1) caption += fmt::format(" (every {}th step shown)", stride);
-  if (!r.complete)
-    caption += fmt::format(" · the replay stopped at step {} of {} (an invalid step)", r.steps(),
+  if (!r.complete())
+    caption += fmt::format(" · the replay stopped at step {} of {} (an invalid step)", e.steps(),
                            r.steps_requested);
   draw_title(svg, scene, style.title);
   svg.text(b.x[1] + kMarginUnits - 4.0, b.y[0] - kMarginUnits - kCaptionUnits + 4.0, caption, 11,

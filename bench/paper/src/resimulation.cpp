@@ -17,17 +17,13 @@ Replay replay(const physics::Scene& scene, const std::vector<Real>& controls,
 Replay as_replay(const physics::PushSystem& system, Execution executed,
                  const std::vector<int>& steps) {
   Replay r;
-  r.dt = executed.dt;
-  r.state_dimension = executed.dimension;
   r.steps_requested = std::accumulate(steps.begin(), steps.end(), 0);
-  r.segment_end = std::move(executed.segment_end);
-  r.states = std::move(executed.states);
   if (!executed.all_steps_valid()) {  // up to the invalid step, and no further
-    r.complete = false;
-    r.segment_end.resize(static_cast<std::size_t>(executed.first_invalid_segment) + 1);
-    r.states.resize(static_cast<std::size_t>(r.segment_end.back() + 1) *
-                    static_cast<std::size_t>(r.state_dimension));
+    executed.segment_end.resize(static_cast<std::size_t>(executed.first_invalid_segment) + 1);
+    executed.states.resize(static_cast<std::size_t>(executed.segment_end.back() + 1) *
+                           static_cast<std::size_t>(executed.dimension));
   }
+  r.execution = std::move(executed);
   for (int b = 0; b < static_cast<int>(system.scene().bodies.size()); ++b)
     r.body_offset.push_back(system.state_offset(b));
   return r;

@@ -14,33 +14,23 @@
 
 namespace physplan::bench {
 
-/// Every propagation step's full state (13 numbers per movable body, the robot first; see
-/// physics/world.hpp).
+/// A solution re-simulated for the pictures: lib's execution of its controls (every propagation
+/// step's full state, 13 numbers per movable body, the robot first; see physics/world.hpp), up to
+/// its first invalid step and no further, and what a picture needs besides.
 struct Replay {
-  Real dt = 0.0;                 ///< one propagation step [s]
-  int state_dimension = 0;       ///< 13 per movable body, the robot included
-  std::vector<Real> states;      ///< (steps() + 1) * state_dimension, the start first
-  std::vector<int> segment_end;  ///< the step index at which each replayed segment ends
+  Execution execution;           ///< the states; execution.all_steps_valid(): every step ran
   int steps_requested = 0;       ///< the sum of the segments' steps
-  bool complete = true;          ///< every step was valid (physics' own checks; no rules)
   std::vector<int> body_offset;  ///< per scene body: where its 13 numbers start, -1 if fixed
 
-  /// Propagation steps replayed, whether there is none, and the state after step k (0: start).
-  ///@{
-  int steps() const {
-    return state_dimension == 0 ? 0 : static_cast<int>(states.size()) / state_dimension - 1;
-  }
-  bool empty() const { return states.empty(); }
-  StateView state(int k) const {
-    return {states.data() + static_cast<std::size_t>(k) * state_dimension,
-            static_cast<std::size_t>(state_dimension)};
-  }
-  ///@}
+  /// Whether every step was valid (physics' own checks; no rules).
+  bool complete() const { return execution.all_steps_valid(); }
+  /// Whether there is no state at all (no solution).
+  bool empty() const { return execution.states.empty(); }
 };
 
 /// Replays `controls` (fx, fy per segment) for `steps` propagation steps each, chained, from
 /// `start` (empty: the scene's start), in a push world of the scene without rules (lib's
-/// execute()). Stops at the first invalid step (then complete = false). Throws
+/// execute()). Stops at the first invalid step (then complete() is false). Throws
 /// std::invalid_argument if controls.size() != 2 * steps.size() or the start has the wrong
 /// dimension.
 Replay replay(const physics::Scene& scene, const std::vector<Real>& controls,
