@@ -12,6 +12,7 @@ function(physplan_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(lib)
 add_subdirectory(planners)
 add_subdirectory(metrics)

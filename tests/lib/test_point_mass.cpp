@@ -5,6 +5,7 @@
 
 #include "physplan/replay.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "physplan/test_support/propagated_path.hpp"
 
 namespace physplan {
 namespace {
@@ -69,20 +70,11 @@ TEST(PointMass, SceneValidationNamesTheField) {
 TEST(Replay, ReproducesAHandMadePathBitForBit) {
   PointMassSystem system(point_mass::open_field());
   const Problem problem = system.problem();
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = 0.1;
-  path.states = problem.start;
-  std::vector<Real> x = problem.start, next(4);
-  const std::vector<std::vector<Real>> controls{{1, 1}, {0.5, -0.2}, {-1, 1}};
-  for (const auto& u : controls) {
-    ASSERT_EQ(system.propagator().propagate_while_valid(x, u, 8, next), 8);
-    path.controls.insert(path.controls.end(), u.begin(), u.end());
-    path.steps.push_back(8);
-    path.states.insert(path.states.end(), next.begin(), next.end());
-    x = next;
-  }
+  const std::vector<Real> controls{1, 1, 0.5, -0.2, -1, 1};
+  const std::vector<int> steps{8, 8, 8};
+  test_support::PropagatedPath made = test_support::propagate_path(problem, controls, steps);
+  ASSERT_TRUE(made.all_steps_valid());
+  ControlPath& path = made.path;
   const ReplayReport report = replay(problem, path);
   EXPECT_TRUE(report.all_steps_valid);
   EXPECT_EQ(report.max_state_error, 0.0);
@@ -127,17 +119,10 @@ TEST(Execute, KeepsEveryStepAndGoesOnAfterAnInvalidSegment) {
 TEST(Execute, ReplayHandsOutTheExecutionItChecked) {
   PointMassSystem system(point_mass::open_field());
   const Problem problem = system.problem();
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = problem.step_size();
-  path.states = problem.start;
-  path.controls = {1, 1, 0.5, -0.2};
-  path.steps = {8, 6};
+  const std::vector<Real> controls{1, 1, 0.5, -0.2};
+  const std::vector<int> steps{8, 6};
+  const ControlPath path = test_support::propagate_path(problem, controls, steps).path;
   const Execution direct = execute(problem, problem.start, path.controls, path.steps);
-  path.states.insert(path.states.end(), direct.state(8).begin(), direct.state(8).end());
-  path.states.insert(path.states.end(), direct.final_state().begin(), direct.final_state().end());
-
   Execution handed;
   const ReplayReport report = replay(problem, path, ReplayMode::kChained, &handed);
   EXPECT_TRUE(report.all_steps_valid);

@@ -12,30 +12,25 @@
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/metrics/summary.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "physplan/test_support/propagated_path.hpp"
 
 namespace physplan::metrics {
 namespace {
 
 using point_mass::PointMassSystem;
+using test_support::propagate_path;
+using test_support::PropagatedPath;
 
 // One segment of constant force F from rest in free space, duration T = n dt:
 // distance covered eps = F T^2 / (2 m); action = |F| T eps; power = F . d / T = |F| eps / T.
 TEST(Metrics, ConstantForceFromRestHasAnalyticActionAndPower) {
   PointMassSystem system(point_mass::open_field());
   const Problem problem = system.problem();  // start (1, 1) at rest, m = 1, dt = 0.1
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = 0.1;
-  path.states = problem.start;
-  std::vector<Real> end(4);
-  const std::vector<Real> u{0.6, 0.8};  // |F| = 1
-  ASSERT_EQ(system.propagator().propagate_while_valid(problem.start, u, 10, end), 10);
-  path.states.insert(path.states.end(), end.begin(), end.end());
-  path.controls = u;
-  path.steps = {10};
-
-  const Trajectory t = record(problem, path);
+  const std::vector<Real> u{0.6, 0.8};       // |F| = 1
+  const std::vector<int> steps{10};
+  const PropagatedPath made = propagate_path(problem, u, steps);
+  ASSERT_TRUE(made.all_steps_valid());
+  const Trajectory t = record(problem, made.path);
   ASSERT_TRUE(t.all_steps_valid);
   ASSERT_EQ(t.steps(), 10);
   const Real T = 1.0, eps = 1.0 * T * T / 2.0;
@@ -51,21 +46,11 @@ TEST(Metrics, ConstantForceFromRestHasAnalyticActionAndPower) {
 TEST(Metrics, TwoSegmentCaseByHand) {
   PointMassSystem system(point_mass::open_field());
   const Problem problem = system.problem();
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = 0.1;
-  path.states = problem.start;
-  std::vector<Real> x = problem.start, next(4);
-  for (Real f : {1.0, -1.0}) {
-    const std::vector<Real> u{f, 0.0};
-    ASSERT_EQ(system.propagator().propagate_while_valid(x, u, 5, next), 5);
-    path.states.insert(path.states.end(), next.begin(), next.end());
-    path.controls.insert(path.controls.end(), u.begin(), u.end());
-    path.steps.push_back(5);
-    x = next;
-  }
-  const Trajectory t = record(problem, path);
+  const std::vector<Real> controls{1.0, 0.0, -1.0, 0.0};
+  const std::vector<int> steps{5, 5};
+  const PropagatedPath made = propagate_path(problem, controls, steps);
+  ASSERT_TRUE(made.all_steps_valid());
+  const Trajectory t = record(problem, made.path);
   // Segment 1: accelerate from rest for 0.5 s: eps1 = 0.5 * 0.25 = 0.125, v = 0.5.
   // Segment 2: decelerate from 0.5 to 0 in 0.5 s: eps2 = 0.5 * 0.5 - 0.125 = 0.125.
   EXPECT_NEAR(action(t), 1.0 * 0.5 * 0.125 + 1.0 * 0.5 * 0.125, 1e-12);
@@ -93,28 +78,18 @@ TEST(PathCost, SegmentCostsAddUpToTheMetricsOfTheReplay) {
   PointMassSystem system(point_mass::Scene{});  // an empty room
   const Problem problem = system.problem();
   Rng rng(7);
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = problem.step_size();
-  path.states = problem.start;
-  std::vector<Real> x = problem.start, next(4), trajectory;
-  std::vector<std::vector<Real>> controls;
-  std::vector<std::vector<Real>> trajectories;
+  std::vector<Real> controls;
+  std::vector<int> steps;
   for (int i = 0; i < 12; ++i) {
     // Forces of at most 0.3 N for 5.4 s move the robot less than 4.4 m from (1, 1): it stays
     // in the empty room, below the speed limit.
-    std::vector<Real> u{rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
-    const int steps = i % 3 == 0 ? 1 + i % 2 : 6;
-    trajectory.assign(static_cast<std::size_t>(steps) * 4, 0.0);
-    ASSERT_EQ(system.propagator().propagate_while_valid(x, u, steps, next, trajectory), steps);
-    path.states.insert(path.states.end(), next.begin(), next.end());
-    path.controls.insert(path.controls.end(), u.begin(), u.end());
-    path.steps.push_back(steps);
-    controls.push_back(u);
-    trajectories.push_back(trajectory);
-    x = next;
+    controls.push_back(rng.uniform(-0.3, 0.3));
+    controls.push_back(rng.uniform(-0.3, 0.3));
+    steps.push_back(i % 3 == 0 ? 1 + i % 2 : 6);
   }
+  const PropagatedPath made = propagate_path(problem, controls, steps);
+  ASSERT_TRUE(made.all_steps_valid());
+  const ControlPath& path = made.path;
   const Trajectory t = record(problem, path);
   ASSERT_TRUE(t.all_steps_valid);
   // measure() is the metric of each objective,
@@ -129,8 +104,7 @@ TEST(PathCost, SegmentCostsAddUpToTheMetricsOfTheReplay) {
     PathTail tail = cost.start(problem.start);
     Real sum = 0.0;
     for (int i = 0; i < path.segment_count(); ++i)
-      sum += cost.segment(tail, controls[static_cast<std::size_t>(i)],
-                          trajectories[static_cast<std::size_t>(i)],
+      sum += cost.segment(tail, path.control(i), made.trajectories[static_cast<std::size_t>(i)],
                           path.steps[static_cast<std::size_t>(i)], tail);
     const Real expected = measure(objective, t);
     EXPECT_NEAR(sum, expected, 1e-12 * std::max(Real{1.0}, expected)) << to_string(objective);
@@ -161,17 +135,10 @@ TEST(PathCost, ObjectivesByNameAndPowerIsNotOne) {
 TEST(Metrics, TrajectoryOfAnExecutionIsTheRecordedTrajectory) {
   PointMassSystem system(point_mass::narrow_passage());
   const Problem problem = system.problem();
-  ControlPath path;
-  path.state_dimension = 4;
-  path.control_dimension = 2;
-  path.step_size = problem.step_size();
-  path.states = {4.05, 1.0, 1.0, 0.0};
-  path.controls = {0.0, 0.0, -10.0, 0.5};
-  path.steps = {20, 2};
+  const std::vector<Real> start{4.05, 1.0, 1.0, 0.0}, controls{0.0, 0.0, -10.0, 0.5};
+  const std::vector<int> steps{20, 2};
+  const ControlPath path = propagate_path(problem, start, controls, steps).path;
   const Execution e = execute(problem, path.state(0), path.controls, path.steps);
-  path.states.insert(path.states.end(), e.state(e.segment_end[0]).begin(),
-                     e.state(e.segment_end[0]).end());
-  path.states.insert(path.states.end(), e.final_state().begin(), e.final_state().end());
 
   const Trajectory a = record(problem, path);
   const Trajectory b = trajectory(path, e);
