@@ -27,7 +27,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/PhysplanWarnings.cmake)   # physplan_set_warnings(target)
-include(cmake/PhysplanModule.cmake)     # physplan_add_module(name SOURCES ...)
+include(cmake/PhysplanModule.cmake)     # physplan_add_module(name SOURCES ...), physplan_add_fuzzer
 
 if(PHYSPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -45,6 +45,12 @@ endif()
 if(PHYSPLAN_BUILD_TESTS OR PHYSPLAN_BUILD_TUTORIALS)
   enable_testing()
 endif()
+# What a test that installs this build tree and builds against it as a user would passes to its
+# script (tests/install/out_of_tree.cmake): tests/install and tests/contract.
+set(physplan_out_of_tree_args
+    -DPHYSPLAN_BINARY_DIR=${PROJECT_BINARY_DIR} -DCONFIG=$<CONFIG>
+    "-DGENERATOR=${CMAKE_GENERATOR}" "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}")
 
 add_subdirectory(lib)
 add_subdirectory(planners)

@@ -17,3 +17,17 @@ function(physplan_add_module name)
   set_property(GLOBAL APPEND PROPERTY PHYSPLAN_MODULES ${name})
   set_property(GLOBAL APPEND PROPERTY PHYSPLAN_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endfunction()
+
+# physplan_add_fuzzer(<name> SOURCE <file> LIBS ...): a libFuzzer target (PHYSPLAN_FUZZ, the fuzz
+# preset), instrumented with libFuzzer, ASan and UBSan. Needs clang++.
+function(physplan_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "SOURCE" "LIBS" ${ARGN})
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PHYSPLAN_FUZZ needs clang++ (libFuzzer); use the fuzz preset")
+  endif()
+  add_executable(${name} ${ARG_SOURCE})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  physplan_set_warnings(${name})
+endfunction()

@@ -38,16 +38,11 @@ if(TARGET physplan_knowledge)  # assignments 02 and 04 need physics and knowledg
        "${PROJECT_SOURCE_DIR}/tutorials/coursework/04_through_the_door|${PROJECT_SOURCE_DIR}/tutorials/coursework/teacher/04_through_the_door|iterate.cpp")
 endif()
 add_test(NAME coursework.skeletons_build_and_are_graded_not_done
-  COMMAND ${CMAKE_COMMAND}
-          -DPHYSPLAN_BINARY_DIR=${PROJECT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} ${physplan_out_of_tree_args}
           "-DSKELETONS=${physplan_skeletons}"
           "-DREFERENCES=${physplan_references}"
           -DSCENE_DIR=${PROJECT_SOURCE_DIR}/bench/scenes
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/coursework-work
-          -DCONFIG=$<CONFIG>
-          "-DGENERATOR=${CMAKE_GENERATOR}"
-          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
-          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_coursework.cmake)
 set_tests_properties(coursework.skeletons_build_and_are_graded_not_done PROPERTIES
   LABELS install

@@ -10,15 +10,10 @@ if(TARGET physplan_bench)
   set(physplan_my_bench_dir "${PROJECT_SOURCE_DIR}/tutorials/13_own_planner/my_bench")
 endif()
 add_test(NAME install.consumer_builds_against_installed_package
-  COMMAND ${CMAKE_COMMAND}
-          -DPHYSPLAN_BINARY_DIR=${PROJECT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} ${physplan_out_of_tree_args}
           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
           -DMY_BENCH_SOURCE_DIR=${physplan_my_bench_dir}
-          -DCONFIG=$<CONFIG>
-          "-DGENERATOR=${CMAKE_GENERATOR}"
-          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
-          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES
   LABELS install

@@ -18,50 +18,42 @@ constexpr double kCells[] = {1.0, 0.5};
 pp::Scene without(pp::Scene scene, const std::string& name) {
   const int i = scene.find_body(name);
   EXPECT_GE(i, 0) << name;
-  scene.bodies.erase(scene.bodies.begin() + i);
+  if (i >= 0) scene.bodies.erase(scene.bodies.begin() + i);
   return scene;
 }
+
+// One proof: a paper scene, perhaps with one body taken away, and whether a free path exists.
+struct Proof {
+  const char* name;     // the test's name
+  const char* scene;    // bench/scenes/<scene>.yaml
+  const char* removed;  // the body taken away first, or "" for none
+  bool exists;
+};
+
+const Proof kProofs[] = {
+    {"SceneAHasAFreePath", "paper_a", "", true},
+    {"SceneBHasNoFreePath", "paper_b", "", false},
+    {"SceneBHasAFreePathWithoutTheDoor", "paper_b", "door", true},
+    // Why east_plug is in paper_b.yaml: the recovered geometry leaves a gap at the east wall.
+    {"SceneBWithoutTheAddedWallWouldHaveAFreePath", "paper_b", "east_plug", true},
+    {"SceneCHasNoFreePath", "paper_c", "", false},
+    {"SceneCHasAFreePathWithoutTheGoalCube", "paper_c", "goal_cube", true},
+};
+
+class FreePath : public testing::TestWithParam<Proof> {};
+
+TEST_P(FreePath, AtBothResolutions) {
+  const Proof& proof = GetParam();
+  pp::Scene s = pp::load_scene(kScenes + "/" + proof.scene + ".yaml");
+  if (*proof.removed != '\0') s = without(s, proof.removed);
+  for (double cell : kCells) {
+    const pp::FreePathResult r = pp::find_free_path(s, cell);
+    EXPECT_TRUE(r.start_free) << "cell " << cell;
+    EXPECT_EQ(r.exists, proof.exists) << "cell " << cell;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperScenes, FreePath, testing::ValuesIn(kProofs),
+                         [](const testing::TestParamInfo<Proof>& p) { return p.param.name; });
+
 }  // namespace
-
-TEST(FreePath, SceneAHasAFreePath) {
-  const pp::Scene s = pp::load_scene(kScenes + "/paper_a.yaml");
-  for (double cell : kCells) {
-    const pp::FreePathResult r = pp::find_free_path(s, cell);
-    EXPECT_TRUE(r.start_free);
-    EXPECT_TRUE(r.exists) << "cell " << cell;
-  }
-}
-
-TEST(FreePath, SceneBHasNoFreePath) {
-  const pp::Scene s = pp::load_scene(kScenes + "/paper_b.yaml");
-  for (double cell : kCells) {
-    const pp::FreePathResult r = pp::find_free_path(s, cell);
-    EXPECT_TRUE(r.start_free);
-    EXPECT_FALSE(r.exists) << "cell " << cell;
-  }
-}
-
-TEST(FreePath, SceneBHasAFreePathWithoutTheDoor) {
-  const pp::Scene s = without(pp::load_scene(kScenes + "/paper_b.yaml"), "door");
-  for (double cell : kCells) EXPECT_TRUE(pp::find_free_path(s, cell).exists) << "cell " << cell;
-}
-
-TEST(FreePath, SceneBWithoutTheAddedWallWouldHaveAFreePath) {
-  // Why east_plug is in paper_b.yaml: the recovered geometry leaves a gap at the east wall.
-  const pp::Scene s = without(pp::load_scene(kScenes + "/paper_b.yaml"), "east_plug");
-  EXPECT_TRUE(pp::find_free_path(s, 1.0).exists);
-}
-
-TEST(FreePath, SceneCHasNoFreePath) {
-  const pp::Scene s = pp::load_scene(kScenes + "/paper_c.yaml");
-  for (double cell : kCells) {
-    const pp::FreePathResult r = pp::find_free_path(s, cell);
-    EXPECT_TRUE(r.start_free);
-    EXPECT_FALSE(r.exists) << "cell " << cell;
-  }
-}
-
-TEST(FreePath, SceneCHasAFreePathWithoutTheGoalCube) {
-  const pp::Scene s = without(pp::load_scene(kScenes + "/paper_c.yaml"), "goal_cube");
-  EXPECT_TRUE(pp::find_free_path(s, 1.0).exists);
-}

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -81,26 +82,26 @@ TEST(SceneChecks, RefusesLengthsOutsideTheAcceptedRange) {
             "t.yaml:2: robot.radius: 20000: expected a length in [0.1, 10000] units");
 }
 
-TEST(SceneChecks, RefusesErpAndCfmOutsideOdesRanges) {
-  EXPECT_EQ(error_of(room("", "world: {erp: 1.5}\n")),
-            "t.yaml:4: world.erp: 1.5: expected an error reduction parameter in [0, 1]");
-  EXPECT_EQ(error_of(room("", "world: {cfm: -1.0e-9}\n")),
-            "t.yaml:4: world.cfm: -1e-09: expected a constraint force mixing in [0, 1]");
-  EXPECT_EQ(error_of(room("", "world: {contact: {soft_erp: -0.1}}\n")),
-            "t.yaml:4: world.contact.soft_erp: -0.1: expected an error reduction parameter in "
-            "[0, 1]");
-  EXPECT_NO_THROW(pp::parse_scene(
-      room("", "world: {erp: 0, cfm: 0, contact: {soft_erp: 1, soft_cfm: 1}}\n"), "t"));
-}
-
-TEST(SceneChecks, BoundsTheOdeStepAndTheOdeStepsPerPropagationStep) {
-  EXPECT_EQ(error_of(room("", "world: {ode_step: 1.0e-7}\n")),
-            "t.yaml:4: world.ode_step: 1e-07: expected a step in [0.0001, 1] s");
-  EXPECT_EQ(error_of(room("", "world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.2}\n")),
-            "t.yaml:5: planning.propagation_step: 0.2: expected at most 1000 steps of "
-            "world.ode_step (0.0001)");
-  EXPECT_NO_THROW(pp::parse_scene(
-      room("", "world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.1}\n"), "t"));
+// The world's and the planning step's settings: each out of range with the loader's message,
+// then the edges of the ranges, which are inside.
+TEST(SceneChecks, RefusesWorldSettingsOutsideTheirRangesNamingTheRange) {
+  const std::pair<const char*, const char*> refused[] = {
+      {"world: {erp: 1.5}\n",
+       "t.yaml:4: world.erp: 1.5: expected an error reduction parameter in [0, 1]"},
+      {"world: {cfm: -1.0e-9}\n",
+       "t.yaml:4: world.cfm: -1e-09: expected a constraint force mixing in [0, 1]"},
+      {"world: {contact: {soft_erp: -0.1}}\n",
+       "t.yaml:4: world.contact.soft_erp: -0.1: expected an error reduction parameter in [0, 1]"},
+      {"world: {ode_step: 1.0e-7}\n",
+       "t.yaml:4: world.ode_step: 1e-07: expected a step in [0.0001, 1] s"},
+      {"world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.2}\n",
+       "t.yaml:5: planning.propagation_step: 0.2: expected at most 1000 steps of "
+       "world.ode_step (0.0001)"},
+  };
+  for (const auto& [settings, error] : refused) EXPECT_EQ(error_of(room("", settings)), error);
+  for (const char* settings : {"world: {erp: 0, cfm: 0, contact: {soft_erp: 1, soft_cfm: 1}}\n",
+                               "world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.1}\n"})
+    EXPECT_NO_THROW(pp::parse_scene(room("", settings), "t")) << settings;
 }
 
 TEST(SceneChecks, RefusesABodyOverlappingAWallWithBothNames) {
