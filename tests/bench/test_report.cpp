@@ -142,7 +142,7 @@ std::vector<RunRecord> sample_records() {
 // --- The statistics ---------------------------------------------------------------------------
 
 TEST(ReportSummary, CountsSuccessExactAndApproximateApart) {
-  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const BenchmarkSummary s = summarise(sample_config("unused"), sample_records());
   const CellSummary* rrt = s.find("paper_a", "rrt");
   ASSERT_NE(rrt, nullptr);
   EXPECT_EQ(rrt->runs, 4);
@@ -162,7 +162,7 @@ TEST(ReportSummary, CountsSuccessExactAndApproximateApart) {
 }
 
 TEST(ReportSummary, MetricsOverSuccessfulRunsTimeAllCappedAtTheLimit) {
-  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const BenchmarkSummary s = summarise(sample_config("unused"), sample_records());
   const CellSummary& rrt = *s.find("paper_a", "rrt");
   EXPECT_EQ(rrt.stats.at(Metric::kTime).n, 3);
   EXPECT_DOUBLE_EQ(rrt.stats.at(Metric::kTime).mean, 6.0);
@@ -181,7 +181,7 @@ TEST(ReportSummary, MetricsOverSuccessfulRunsTimeAllCappedAtTheLimit) {
 }
 
 TEST(ReportSummary, OverallPoolsEveryScene) {
-  const BenchmarkSummary s = summarize(sample_config("unused"), sample_records());
+  const BenchmarkSummary s = summarise(sample_config("unused"), sample_records());
   const CellSummary* kpiece = s.find(kOverall, "kpiece");
   ASSERT_NE(kpiece, nullptr);
   EXPECT_EQ(kpiece->runs, 8);
@@ -432,12 +432,39 @@ TEST(RunsCsv, OneRowPerRunWithEveryFieldButTheControls) {
   EXPECT_EQ(lines[1].substr(0, 19), "paper_a,kpiece,0,10");
 }
 
+TEST(RunsCsv, HoldsTheBestCostItsTimeAndTheSeriesLength) {
+  TempDir dir("csv_cost");
+  std::vector<RunRecord> records = sample_records();
+  records[0].best_cost = {{12.5, 40, 0.25}, {9.0, 900, 2.5}};  // an optimising planner's series
+  write_runs_csv(records, dir.file("runs.csv"));
+  const std::vector<std::string> lines = lines_of(read(dir.file("runs.csv")));
+  auto field = [&](const std::string& line, const std::string& column) {
+    std::vector<std::string> names, values;
+    std::stringstream h(lines[0]), v(line);
+    for (std::string x; std::getline(h, x, ',');) names.push_back(x);
+    for (std::string x; std::getline(v, x, ',');) values.push_back(x);
+    const auto at = std::find(names.begin(), names.end(), column) - names.begin();
+    return static_cast<std::size_t>(at) < values.size() ? values[static_cast<std::size_t>(at)]
+                                                        : std::string("(none)");
+  };
+  EXPECT_EQ(field(lines[1], "best_cost"), "9");
+  EXPECT_EQ(field(lines[1], "best_cost_seconds"), "2.5");
+  EXPECT_EQ(field(lines[1], "best_cost_samples"), "2");
+  // EST never succeeds: no cost, no time, no samples.
+  const auto est = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.rfind("paper_a,est,", 0) == 0;
+  });
+  ASSERT_NE(est, lines.end());
+  EXPECT_EQ(field(*est, "best_cost"), "");
+  EXPECT_EQ(field(*est, "best_cost_samples"), "0");
+}
+
 // --- Figures ---------------------------------------------------------------------------------
 
 TEST(Figures, AreSvgDocumentsOnePerMetric) {
   TempDir dir("figures");
   const std::vector<std::string> files = write_figures(
-      summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(), "mm");
+      summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str(), "mm");
   ASSERT_EQ(files.size(), 8u);
   for (const char* name : {"time", "time_distribution", "success_over_time", "cost_over_time",
                            "success", "action", "power", "smoothness"}) {
@@ -463,7 +490,7 @@ TEST(Figures, AreSvgDocumentsOnePerMetric) {
 
 TEST(Figures, PlannerWithoutSuccessGetsNoBarButANote) {
   TempDir dir("nobar");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   for (const char* name : {"success", "action", "power", "smoothness"}) {
     const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
     EXPECT_EQ(count_of(svg, R"(data-planner="est")"), 0) << name;
@@ -480,7 +507,7 @@ TEST(Figures, PlannerWithoutSuccessGetsNoBarButANote) {
 
 TEST(Figures, TimeAxisIsLogarithmicAndShowsTheLimitWhenRunsFail) {
   TempDir dir("timeaxis");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   const std::string time = read(dir.file("figure_time.svg"));
   EXPECT_NE(time.find("planning time [s], log scale"), std::string::npos);
   // Times 1 to 10 s (12.5 capped at the limit): one decade, labelled 1 and 10, with the limit.
@@ -496,7 +523,7 @@ TEST(Figures, TimeAxisIsLogarithmicAndShowsTheLimitWhenRunsFail) {
       fast.push_back(r);
     }
   TempDir fast_dir("timeaxis_fast");
-  write_figures(summarize(sample_config(fast_dir.str()), fast), fast, fast_dir.str());
+  write_figures(summarise(sample_config(fast_dir.str()), fast), fast, fast_dir.str());
   const std::string fast_time = read(fast_dir.file("figure_time.svg"));
   EXPECT_NE(fast_time.find("no run came near it"), std::string::npos);
   EXPECT_EQ(fast_time.find("stroke-dasharray=\"6 3\""), std::string::npos);
@@ -506,7 +533,7 @@ TEST(Figures, TimeAxisIsLogarithmicAndShowsTheLimitWhenRunsFail) {
 
 TEST(Figures, DistributionHasABoxPerCellOverEveryRun) {
   TempDir dir("distribution");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   const std::string svg = read(dir.file("figure_time_distribution.svg"));
   EXPECT_EQ(count_of(svg, R"(class="box")"), 6);  // 2 scenes x 3 planners
   EXPECT_EQ(count_of(svg, R"(data-runs="4")"), 6);
@@ -517,7 +544,7 @@ TEST(Figures, DistributionHasABoxPerCellOverEveryRun) {
 
 TEST(Figures, SuccessOverTimeEndsAtEachPlannersShare) {
   TempDir dir("overtime");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str());
   const std::string svg = read(dir.file("figure_success_over_time.svg"));
   EXPECT_EQ(count_of(svg, R"(class="success-curve")"), 9);  // paper_a, paper_b, overall
   for (const char* group : {"paper_a", "paper_b", "overall"}) {
@@ -530,7 +557,7 @@ TEST(Figures, SuccessOverTimeEndsAtEachPlannersShare) {
 
 TEST(Figures, CostOverTimeEndsAtEachPlannersMedianBestCost) {
   TempDir dir("costovertime");
-  write_figures(summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(),
+  write_figures(summarise(sample_config(dir.str()), sample_records()), sample_records(), dir.str(),
                 "mm");
   const std::string svg = read(dir.file("figure_cost_over_time.svg"));
   // Per scene: KPIECE's median 11.5 at the limit (four runs, 10..13), RRT's 35 (20, 30, 40 and
@@ -581,7 +608,9 @@ TEST(Page, ShowsTheFiguresTablesAndEscapesNamesAndDescriptions) {
   EXPECT_NE(html.find(R"(<a href="runs.csv">)"), std::string::npos);
   EXPECT_NE(html.find(R"(<a href="summary.md">)"), std::string::npos);
   EXPECT_NE(html.find(R"(<a href="tag_i__amp.log">)"), std::string::npos);
-  EXPECT_EQ(count_of(html, "<table>"), 2 * 3 + 2);  // per scene 3 tables, overall 2
+  // Per scene: outcome, metrics, pairwise tests, best cost over time and its tests; overall 2.
+  EXPECT_EQ(count_of(html, "<table>"), 2 * 5 + 2);
+  EXPECT_EQ(count_of(html, "<h3>Best cost over time</h3>"), 2);
   // The SVGs escape the name too: no raw markup in any figure or animation.
   for (const fs::directory_entry& e : fs::directory_iterator(dir.file("out")))
     if (e.path().extension() == ".svg") {
@@ -610,12 +639,14 @@ TEST(Pictures, PlannersKeepTheirColoursAndNames) {
 TEST(Pictures, ReplayChainsTheSegmentsFromTheStart) {
   const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
   const Replay r = replay(scene, kPushControls, kPushSteps);
-  EXPECT_TRUE(r.complete);
-  EXPECT_EQ(r.steps(), 120);
-  EXPECT_EQ(r.segment_end, (std::vector<int>{20, 70, 120}));
-  EXPECT_NEAR(r.state(0)[0], -84.24, 1e-9);
+  EXPECT_TRUE(r.complete());
+  EXPECT_EQ(r.steps_requested, 120);
+  const Execution& e = r.execution;
+  EXPECT_EQ(e.steps(), 120);
+  EXPECT_EQ(e.segment_end, (std::vector<int>{20, 70, 120}));
+  EXPECT_NEAR(e.state(0)[0], -84.24, 1e-9);
   // a = 10 units/s^2 under ODE's semi-implicit Euler: x_n = x_0 + a dt^2 n (n + 1) / 2.
-  EXPECT_NEAR(r.state(20)[0], -84.24 + 10.0 * 0.07 * 0.07 * 20 * 21 / 2, 1e-6);
+  EXPECT_NEAR(e.state(20)[0], -84.24 + 10.0 * 0.07 * 0.07 * 20 * 21 / 2, 1e-6);
   EXPECT_THROW(replay(scene, {1.0}, {10}), std::invalid_argument);
 }
 
@@ -655,10 +686,11 @@ TEST(Pictures, SolutionShowsTreePathStartAndGoal) {
   TempDir dir("solution");
   const physics::Scene scene = physics::load_scene(kScenes + "/paper_a.yaml");
   const Replay r = replay(scene, kPushControls, kPushSteps);
-  Tree tree(r.state_dimension, 2);
-  Index parent = tree.add_root(r.state(0));
+  const Execution& e = r.execution;
+  Tree tree(e.dimension, 2);
+  Index parent = tree.add_root(e.state(0));
   for (std::size_t i = 0; i < kPushSteps.size(); ++i)
-    parent = tree.add(parent, r.state(r.segment_end[i]),
+    parent = tree.add(parent, e.state(e.segment_end[i]),
                       ControlView(kPushControls.data() + 2 * i, 2), kPushSteps[i]);
   draw_solution(scene, &tree, &r, dir.file("s.svg"), {"KPIECE on paper_a", "#d62728"});
   const std::string svg = read(dir.file("s.svg"));

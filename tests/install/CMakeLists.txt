@@ -13,16 +13,11 @@ if(TARGET physplan_bench)
   set(physplan_plugin_dir "${CMAKE_CURRENT_SOURCE_DIR}/plugin")
 endif()
 add_test(NAME install.consumer_builds_against_installed_package
-  COMMAND ${CMAKE_COMMAND}
-          -DPHYSPLAN_BINARY_DIR=${PROJECT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} ${physplan_out_of_tree_args}
           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
           -DMY_BENCH_SOURCE_DIR=${physplan_my_bench_dir}
           -DPLUGIN_SOURCE_DIR=${physplan_plugin_dir}
-          -DCONFIG=$<CONFIG>
-          "-DGENERATOR=${CMAKE_GENERATOR}"
-          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
-          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES
   LABELS install
@@ -35,16 +30,11 @@ set_tests_properties(install.consumer_builds_against_installed_package PROPERTIE
 find_program(PHYSPLAN_DPKG dpkg)
 if(TARGET physplan_bench AND PHYSPLAN_DPKG)
   add_test(NAME install.debian_package
-    COMMAND ${CMAKE_COMMAND}
-            -DPHYSPLAN_BINARY_DIR=${PROJECT_BINARY_DIR}
+    COMMAND ${CMAKE_COMMAND} ${physplan_out_of_tree_args}
             -DPLUGIN_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/plugin
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-work
             -DCPACK=${CMAKE_CPACK_COMMAND}
             -DDPKG=${PHYSPLAN_DPKG}
-            -DCONFIG=$<CONFIG>
-            "-DGENERATOR=${CMAKE_GENERATOR}"
-            "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
-            "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_package.cmake)
   set_tests_properties(install.debian_package PROPERTIES LABELS install TIMEOUT 600)
 elseif(TARGET physplan_bench)

@@ -6,6 +6,7 @@
 #   out_of_tree_prepare(<label>)                the same without the install (set `prefix` then)
 #   out_of_tree_step(<name> <command>...)       runs a command; on failure stops with its output
 #   out_of_tree_configure_args(<var> <src> <build>)  cmake -S/-B args against the fresh prefix
+#   out_of_tree_run_bench(<folder>)             prefix's physplan-bench on paper_a from <folder>
 #   out_of_tree_check_report(<out> <planner> <runs>)  the planner's runs on paper_a, in the report
 #   out_of_tree_plugin(<physplan-bench> <plugin source> <run folder>)  builds and runs a plugin
 # Each reads PHYSPLAN_BINARY_DIR, WORK_DIR, CONFIG and the optional GENERATOR, CXX_COMPILER and
@@ -68,6 +69,25 @@ function(out_of_tree_configure_args out source build)
     list(APPEND args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
   endif()
   set(${out} "${args}" PARENT_SCOPE)
+endfunction()
+
+# out_of_tree_run_bench(<folder>): `prefix`'s physplan-bench, run from <folder> (neither the build
+# nor the source tree) on paper_a, finds it by name in the prefix's share/physplan/scenes
+# (config.json records the file each scene was read from); rrt's 2 runs are in the report.
+function(out_of_tree_run_bench elsewhere)
+  file(MAKE_DIRECTORY "${elsewhere}")
+  out_of_tree_step("run ${prefix}/bin/physplan-bench by scene name from ${elsewhere}"
+                   ${CMAKE_COMMAND} -E chdir "${elsewhere}" ${CMAKE_COMMAND} -E env
+                   --unset=PHYSPLAN_SCENES "${prefix}/bin/physplan-bench" --scenes paper_a
+                   --planners rrt --runs 2 --time-limit 20 --workers 2 --out bench-out)
+  file(READ "${elsewhere}/bench-out/config.json" config_json)
+  string(JSON scene_file GET "${config_json}" scenes 0 file)
+  if(NOT scene_file STREQUAL "${prefix}/share/physplan/scenes/paper_a.yaml")
+    message(FATAL_ERROR "${_oot_label}: the installed physplan-bench read paper_a from "
+                        "'${scene_file}', expected ${prefix}/share/physplan/scenes/paper_a.yaml")
+  endif()
+  out_of_tree_check_report("${elsewhere}/bench-out" rrt 2)
+  message(STATUS "[${_oot_label}] the installed physplan-bench found paper_a in ${scene_file}")
 endfunction()
 
 # out_of_tree_check_report(<out folder> <planner> <runs>): <out>/results.jsonl holds <runs> runs

@@ -46,18 +46,7 @@ message(STATUS "[install test] consumer: ${step_output}")
 # tree, finds paper_a by name in the install's share/physplan/scenes (config.json records the file
 # each scene was read from).
 set(elsewhere "${WORK_DIR}/elsewhere")
-file(MAKE_DIRECTORY "${elsewhere}")
-out_of_tree_step("run the installed physplan-bench by scene name from ${elsewhere}"
-                 ${CMAKE_COMMAND} -E chdir "${elsewhere}" ${CMAKE_COMMAND} -E env
-                 --unset=PHYSPLAN_SCENES "${prefix}/bin/physplan-bench" --scenes paper_a
-                 --planners rrt --runs 2 --time-limit 20 --workers 2 --out bench-out)
-file(READ "${elsewhere}/bench-out/config.json" config_json)
-string(JSON scene_file GET "${config_json}" scenes 0 file)
-if(NOT scene_file STREQUAL "${prefix}/share/physplan/scenes/paper_a.yaml")
-  message(FATAL_ERROR "install test: the installed physplan-bench read paper_a from "
-                      "'${scene_file}', expected ${prefix}/share/physplan/scenes/paper_a.yaml")
-endif()
-message(STATUS "[install test] installed physplan-bench found paper_a in ${scene_file}")
+out_of_tree_run_bench("${elsewhere}")
 
 # Step 6: an executable of one's own (tutorial 13's my_bench: the random tree registered, then
 # physplan::bench::main) built against the prefix, runs next to rrt on paper_a; every run of the

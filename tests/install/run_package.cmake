@@ -36,18 +36,7 @@ endforeach()
 
 # Step 3: its physplan-bench, from a folder that is neither the build nor the source tree.
 set(elsewhere "${WORK_DIR}/elsewhere")
-file(MAKE_DIRECTORY "${elsewhere}")
-out_of_tree_step("run the package's physplan-bench on paper_a from ${elsewhere}"
-                 ${CMAKE_COMMAND} -E chdir "${elsewhere}" ${CMAKE_COMMAND} -E env
-                 --unset=PHYSPLAN_SCENES "${prefix}/bin/physplan-bench" --scenes paper_a
-                 --planners rrt --runs 2 --time-limit 20 --workers 2 --out bench-out)
-file(READ "${elsewhere}/bench-out/config.json" config_json)
-string(JSON scene_file GET "${config_json}" scenes 0 file)
-if(NOT scene_file STREQUAL "${prefix}/share/physplan/scenes/paper_a.yaml")
-  message(FATAL_ERROR "package test: the package's physplan-bench read paper_a from "
-                      "'${scene_file}', expected ${prefix}/share/physplan/scenes/paper_a.yaml")
-endif()
-out_of_tree_check_report("${elsewhere}/bench-out" rrt 2)
+out_of_tree_run_bench("${elsewhere}")
 
 # Step 4: a plugin built against the extracted tree, in its physplan-bench.
 out_of_tree_plugin("${prefix}/bin/physplan-bench" "${PLUGIN_SOURCE_DIR}" "${elsewhere}")
