@@ -20,23 +20,19 @@ namespace fs = std::filesystem;
 using testing::contains;
 using testing::text_of;
 
-// The message of the refusal of `args`, or "" if they were accepted.
-std::string refusal(const std::vector<std::string>& args) {
+// The message of the refusal of `work` (std::invalid_argument), or "" if it was accepted.
+std::string refusal_of(const std::function<void()>& work) {
   try {
-    (void)parse_command_line(args);
+    work();
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
   return "";
 }
 
-std::string refusal_of_plugins(const std::vector<std::string>& args) {
-  try {
-    (void)plugin_arguments(args);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+// The same for the command line `args`.
+std::string refusal(const std::vector<std::string>& args) {
+  return refusal_of([&] { (void)parse_command_line(args); });
 }
 
 Config parsed(const std::vector<std::string>& args) {
@@ -81,7 +77,9 @@ TEST(CommandLine, ReadsRulesAndPlugins) {
   EXPECT_EQ(plugin_arguments(
                 {"--plugin", "a.so", "--runs", "2", "--plugin=b.so", "merge", "--plugin", "c.so"}),
             (std::vector<std::string>{"a.so", "b.so"}));
-  EXPECT_TRUE(contains(refusal_of_plugins({"--runs", "2", "--plugin"}),
+  EXPECT_TRUE(contains(refusal_of([] {
+                         plugin_arguments({"--runs", "2", "--plugin"});
+                       }),
                        "--plugin: expected the path of a shared library"));
 }
 
@@ -181,15 +179,6 @@ Config one_run(const fs::path& out, const std::string& scene_file) {
   c.workers = 1;
   c.out_dir = out.string();
   return c;
-}
-
-std::string refusal_of(const std::function<void()>& work) {
-  try {
-    work();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(Refusals, ResumeRefusesASceneWhoseFileChanged) {
