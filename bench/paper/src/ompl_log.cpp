@@ -189,10 +189,10 @@ void write_ompl_log(const Config& config, const std::string& scene,
   out += "<<<|\n";
   out += fmt::format(
       "physplan-bench: scene {}{}, planners {}, {} runs each, {} s per run, base seed {}, "
-      "paper rules {}.\n",
+      "{}.\n",
       one_line(scene), scene_file.empty() ? "" : " (" + one_line(scene_file) + ")",
       fmt::join(planners, ", "), config.runs, exact_number(config.time_limit), config.seed,
-      config.rules ? "on" : "off");
+      rules_in_words(config));
   out +=
       "solved = physplan's success: an exact solution whose controls, replayed from the start, "
       "reach the goal with every rule respected. status = what the planner reported. correct "

@@ -170,10 +170,10 @@ std::string page_html(const Config& config, const BenchmarkSummary& s,
   out += "</head>\n<body>\n<h1>physplan-bench results</h1>\n";
   out += "<p>" +
          esc(fmt::format("physplan {} · scenes {} · planners {} · {} runs each · time limit {} s "
-                         "per run · base seed {} · paper rules {} · {} runs recorded",
+                         "per run · base seed {} · {} · {} runs recorded",
                          config.version.empty() ? "(version unknown)" : config.version,
                          fmt::join(s.scenes, ", "), fmt::join(labels, ", "), config.runs,
-                         num(config.time_limit), config.seed, config.rules ? "on" : "off",
+                         num(config.time_limit), config.seed, rules_in_words(config),
                          records.size())) +
          "</p>\n";
   out += "<p class=\"note\">" +

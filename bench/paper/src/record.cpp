@@ -39,6 +39,14 @@ json to_json(const Config& c) {
           {"version", c.version}};
 }
 
+std::string rules_in_words(const Config& c) {
+  if (!c.rules) return "paper rules off";
+  if (c.rule_names == std::vector<std::string>{"paper"}) return "paper rules on";
+  std::string names;
+  for (const std::string& n : c.rule_names) names += (names.empty() ? "" : ", ") + n;
+  return "rules " + names;
+}
+
 namespace {
 
 // Typed access to config.json, every mistake named: "DIR/config.json: field 'runs': expected an

@@ -89,10 +89,10 @@ std::string summary_markdown(const Config& config, const BenchmarkSummary& s,
   std::string out = "# physplan-bench results\n\n";
   out += fmt::format(
       "physplan {} · scenes {} · planners {} · {} runs each · time limit {} s per run · base "
-      "seed {} · paper rules {} · {} runs recorded\n\n",
+      "seed {} · {} · {} runs recorded\n\n",
       config.version.empty() ? "(version unknown)" : config.version, fmt::join(s.scenes, ", "),
       fmt::join(labels, ", "), config.runs, num(config.time_limit), config.seed,
-      config.rules ? "on" : "off", records.size());
+      rules_in_words(config), records.size());
   out += fmt::format(
       "A run **succeeds** when the planner reports an exact solution and its controls, replayed "
       "from the start, reach the goal with every rule respected; *exact* and *approx.* count "

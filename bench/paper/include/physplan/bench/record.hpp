@@ -64,6 +64,10 @@ struct Config {
   double kill_margin = 10.0;  ///< seconds; killed after 2 x time_limit + kill_margin
 };
 
+/// The rules of a configuration in words, for the report: "paper rules on" (the default), "paper
+/// rules off" (--no-rules), or the names of --rules ("rules paper, my-rule").
+std::string rules_in_words(const Config& c);
+
 /// The most runs per scene and planner (--runs), and the most parallel runs (--workers).
 ///@{
 inline constexpr int kMaxRuns = 10000;
