@@ -71,8 +71,9 @@ set_tests_properties(bench.shards_through_parallel_equal_single_run PROPERTIES T
 # run next to rrt on paper_a; bad plugins, --rules and a resume without the plugin refused.
 physplan_add_planner_plugin(test_plugin SOURCES ${PROJECT_SOURCE_DIR}/tests/install/plugin/my_plugin.cpp)
 physplan_add_planner_plugin(test_plugin_taken_name SOURCES plugin_taken_name.cpp)
+physplan_add_planner_plugin(test_plugin_missing_symbol SOURCES plugin_missing_symbol.cpp)
 add_test(NAME bench.plugin_planner_and_rule
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin.sh $<TARGET_FILE:physplan-bench>
           $<TARGET_FILE:test_plugin> $<TARGET_FILE:test_plugin_taken_name>
-          ${CMAKE_CURRENT_BINARY_DIR})
+          $<TARGET_FILE:test_plugin_missing_symbol> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bench.plugin_planner_and_rule PROPERTIES TIMEOUT 300)

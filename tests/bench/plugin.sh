@@ -4,9 +4,9 @@
 # next to rrt on paper_a under --rules paper,my-rule, in the records and the report; a --resume
 # without the plugin, and every bad --plugin or --rules, is refused with exit 2 and a message
 # naming the flag; merge copies the shards' pictures.
-#   plugin.sh PHYSPLAN_BENCH PLUGIN TAKEN_NAME_PLUGIN WORK_DIR
+#   plugin.sh PHYSPLAN_BENCH PLUGIN TAKEN_NAME_PLUGIN MISSING_SYMBOL_PLUGIN WORK_DIR
 set -euo pipefail
-bench="$1" plugin="$2" taken="$3" work="$4/plugin"
+bench="$1" plugin="$2" taken="$3" missing="$4" work="$5/plugin"
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "plugin.sh: $*"; exit 1; }
 args=(--scenes paper_a --planners rrt,my-rrt --rules paper,my-rule --time-limit 10 --workers 2)
@@ -42,6 +42,7 @@ refused resume_other_planners "--plugin $(realpath "$plugin")" --scenes paper_a 
   --runs 2 --time-limit 10 --out "$out" --resume
 refused missing_file "--plugin $work/nothing.so: no such file" --plugin "$work/nothing.so"
 refused not_a_library "--plugin $out/config.json: " --plugin "$out/config.json"
+refused missing_symbol "undefined symbol: physplan_test_symbol_nobody_defines" --plugin "$missing"
 refused no_value "--plugin: expected the path of a shared library" --plugin
 refused registers_nothing "registered no planner and no rule" --plugin "$plugin" --plugin "$plugin"
 refused taken_name "its registration failed while it was loaded: register_planner: a planner named 'rrt' is already" \
