@@ -3,18 +3,25 @@
 """Writes bench/RESULTS.md: the project's measured figures, dated, with the command and commit.
 
     python3 bench/results.py [--build build/release] [--runs 20] [--workers N]
-                             [--micro-filter REGEX] [--no-micro] [--out bench/RESULTS.md]
+                             [--micro-filter REGEX] [--sections paper,optimising,micro]
+                             [--out bench/RESULTS.md]
 
 It runs, from the build folder given (build it first: cmake --preset release && cmake --build
 --preset release):
   1. physplan-bench on its defaults (the three paper scenes, the five planners) with --runs N,
      into BUILD/bench-results/paper (the full report of that run: its index.html);
-  2. physplan-micro, every benchmark matching --micro-filter, 3 repetitions, pinned to one core
+  2. physplan-bench with the optimising planner SST beside the five, once per objective of
+     OBJECTIVES (action with a 10 s limit, smoothness with 30 s), --runs N each, into
+     BUILD/bench-results/optimising-OBJECTIVE: SST's best cost against the best of the five, and
+     every planner's robustness where the records have it;
+  3. physplan-micro, every benchmark matching --micro-filter, 3 repetitions, pinned to one core
      when taskset exists, into BUILD/bench-results/micro.json; bench/micro/figures.py turns it
      into the tables.
-Then it writes --out from those two results alone: nothing in the file is typed by hand but the
-reference figures of OMPL, which say where they come from. A whole run takes about 15 minutes
-on 2 cores (the micro-benchmarks most of it). Python's standard library only.
+Then it writes --out from those results alone: nothing in the file is typed by hand but the
+reference figures of OMPL, which say where they come from. --sections picks what is measured
+again; a section not picked is kept from the --out already there, with the date, commit and
+command that made it. Everything takes about 40 minutes on 2 cores (the optimising runs take
+their whole time limit, the micro-benchmarks 10 minutes). Python's standard library only.
 """
 import argparse
 import datetime
@@ -33,6 +40,12 @@ PLANNERS = ["kpiece", "rrt", "est", "syclop-rrt", "syclop-est"]
 NAMES = {"kpiece": "KPIECE", "rrt": "RRT", "est": "EST", "syclop-rrt": "SyCLoP-RRT",
          "syclop-est": "SyCLoP-EST"}
 SCENES = ["paper_a", "paper_b", "paper_c"]
+NAMES["sst"] = "SST"
+# The optimising planner's runs: objective, time limit [s], and the goal its median best cost
+# must reach on every scene, as a share of the best median of the five paper planners.
+OBJECTIVES = [("action", 10.0), ("smoothness", 30.0)]
+COST_GOAL = 0.7
+SECTIONS = ["paper", "optimising", "micro"]
 
 # Median time-to-solve [s] of OMPL 1.5's own control planners on OMPL's ODE extension (the
 # paper's setup: OMPL's planners, its OpenDE state propagator), scenes a / b / c, 20 seeds per
@@ -163,6 +176,60 @@ def paper_tables(records, runs):
     return table, "\n".join(out)
 
 
+def shown_cost(value):
+    return f"{value:.0f}" if value < 1e5 else f"{value:.3g}"
+
+
+def best_cost(record):
+    """The run's last best cost under the run's objective; infinite without a solution."""
+    costs = record.get("best_cost") or []
+    return costs[-1] if record["success"] and costs else float("inf")
+
+
+def robust_fraction(record):
+    """The share of perturbed replays that reached the goal, or None where not recorded."""
+    return record.get("robust_fraction")
+
+
+def optimising_table(records, objective, limit, runs):
+    by = {}
+    for r in records:
+        by.setdefault((r["planner"], r["scene"]), []).append(r)
+    planners = PLANNERS + ["sst"]
+    out = [f"| planner | " + " | ".join(f"({s[-1]}) solved | ({s[-1]}) median best {objective}"
+                                        for s in SCENES) + " |", "|---" * (1 + 2 * len(SCENES)) + "|"]
+    medians = {}
+    for p in planners:
+        cells = []
+        for s in SCENES:
+            rs = by.get((p, s), [])
+            medians[(p, s)] = median([best_cost(r) for r in rs])
+            cells.append(f"{sum(r['success'] for r in rs)}/{len(rs)} | {shown_cost(medians[(p, s)])}")
+        out.append(f"| {NAMES[p]} | " + " | ".join(cells) + " |")
+    verdicts = []
+    for s in SCENES:
+        best = min(PLANNERS, key=lambda p: medians[(p, s)])
+        ratio = medians[("sst", s)] / medians[(best, s)]
+        solved = sum(r["success"] for r in by.get(("sst", s), []))
+        met = ratio <= COST_GOAL and solved >= 0.95 * runs
+        verdicts.append(f"- {s}: SST / {NAMES[best]} (the best of the five) = {ratio:.2g}, SST "
+                        f"solved {solved}/{runs}: the goal (<= {COST_GOAL}, >= 95 % solved) is "
+                        f"{'met' if met else 'missed'}.")
+    table = "\n".join(out) + "\n\n" + "\n".join(verdicts)
+    if not any(robust_fraction(r) is not None for r in records):
+        return table
+    out = ["| planner | " + " | ".join(f"({s[-1]}) robust, mean over solved runs" for s in SCENES)
+           + " |", "|---" * (1 + len(SCENES)) + "|"]
+    for p in planners:
+        cells = []
+        for s in SCENES:
+            values = [robust_fraction(r) for r in by.get((p, s), [])
+                      if r["success"] and robust_fraction(r) is not None]
+            cells.append(f"{statistics.mean(values):.0%} ({len(values)} runs)" if values else "-")
+        out.append(f"| {NAMES[p]} | " + " | ".join(cells) + " |")
+    return table + "\n\n" + "\n".join(out)
+
+
 def tables_with_rows(markdown):
     """figures.py's tables, without the comment line and the tables the filter left empty."""
     kept = []
@@ -173,16 +240,27 @@ def tables_with_rows(markdown):
     return "\n\n".join(kept)
 
 
-def the_command(args):
-    words = ["python3", "bench/results.py"]
+def the_command(args, section):
+    words = ["python3", "bench/results.py", "--sections", section]
     for flag, value, default in (("--build", str(args.build), "build/release"),
                                  ("--runs", str(args.runs), "20"),
                                  ("--micro-filter", args.micro_filter, ".")):
-        if value != default:
+        if value != default and (flag != "--micro-filter" or section == "micro"):
             words += [flag, shlex.quote(value)]
-    if args.no_micro:
-        words.append("--no-micro")
     return " ".join(words)
+
+
+def kept_sections(path):
+    """The sections of an earlier RESULTS.md, by name (the marker line before each)."""
+    kept, name = {}, None
+    if path.exists():
+        for line in path.read_text().splitlines(keepends=True):
+            if line.startswith("<!-- section: "):
+                name = line.split()[2]
+                kept[name] = ""
+            elif name:
+                kept[name] += line
+    return kept
 
 
 def main():
@@ -191,52 +269,48 @@ def main():
     parser.add_argument("--runs", default=20, type=int)
     parser.add_argument("--workers", default=os.cpu_count() or 1, type=int)
     parser.add_argument("--micro-filter", default=".", help="physplan-micro's --benchmark_filter")
-    parser.add_argument("--no-micro", action="store_true", help="the paper benchmark only")
+    parser.add_argument("--sections", default=",".join(SECTIONS),
+                        help="what to measure again, of " + ", ".join(SECTIONS))
     parser.add_argument("--out", default=ROOT / "bench" / "RESULTS.md", type=Path)
     args = parser.parse_args()
     if args.runs < 1:
         fail(f"--runs {args.runs}: expected a number of runs >= 1")
+    sections = [x for x in args.sections.split(",") if x]
+    for x in sections:
+        if x not in SECTIONS:
+            fail(f"--sections {args.sections}: unknown section '{x}'; expected some of "
+                 + ", ".join(SECTIONS))
     build = args.build if args.build.is_absolute() else Path.cwd() / args.build
     bench = build / "bench" / "paper" / "physplan-bench"
     micro = build / "bench" / "micro" / "physplan-micro"
-    for program in [bench] + ([] if args.no_micro else [micro]):
+    for program in [bench] + ([micro] if "micro" in sections else []):
         if not program.exists():
             fail(f"--build {args.build}: no {program.relative_to(build)} in it; build it first: "
                  f"cmake --preset release && cmake --build --preset release")
     results = build / "bench-results"
     results.mkdir(parents=True, exist_ok=True)
-    date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     where, at = machine(build), commit()
+    kept = kept_sections(args.out)
 
-    paper = results / "paper"
-    if paper.exists():
-        shutil.rmtree(paper)
-    bench_flags = ["--runs", args.runs, "--workers", args.workers]
-    run([bench, *bench_flags, "--out", paper], stdout=subprocess.DEVNULL)
-    records = load_records(paper)
-    speed, findings = paper_tables(records, args.runs)
+    def stamp(section):
+        date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+        return (f"Measured by `{the_command(args, section)}` on {date}, at commit {at}.\n"
+                f"Machine: {where}.\n")
 
-    micro_text = ""
-    if not args.no_micro:
-        data = results / "micro.json"
-        pin = ["taskset", "-c", str((os.cpu_count() or 1) - 1)] if shutil.which("taskset") else []
-        micro_flags = [f"--benchmark_filter={args.micro_filter}", "--benchmark_repetitions=3",
-                       "--benchmark_display_aggregates_only=true"]
-        run([*pin, micro, *micro_flags, f"--benchmark_out={data}",
-             "--benchmark_out_format=json"], stdout=subprocess.DEVNULL)
-        micro_text = run([sys.executable, ROOT / "bench" / "micro" / "figures.py", data],
-                         capture_output=True, text=True).stdout
-        micro_text = tables_with_rows(micro_text)
+    def fresh(folder):
+        if folder.exists():
+            shutil.rmtree(folder)
+        return folder
 
-    page = f"""# Measured figures
+    written = {}
+    if "paper" in sections:
+        paper = fresh(results / "paper")
+        run([bench, "--runs", args.runs, "--workers", args.workers, "--out", paper],
+            stdout=subprocess.DEVNULL)
+        speed, findings = paper_tables(load_records(paper), args.runs)
+        written["paper"] = f"""## The paper benchmark
 
-Written by `{the_command(args)}` on {date}, at commit {at}. Do not edit: run the command again (about
-15 minutes on 2 cores; docs/benchmarking.md says how to measure well).
-
-Machine: {where}.
-
-## The paper benchmark
-
+{stamp("paper")}
 `physplan-bench --runs {args.runs} --workers {args.workers}` (the three paper scenes, the five
 planners, 60 s a run, base seed 1, the paper's rules on); the report of this run was written to
 `{shown(paper)}` (its index.html).
@@ -258,15 +332,59 @@ summary.md.
 
 {findings}
 """
-    if micro_text:
-        page += f"""
-## Micro-benchmarks
 
+    if "optimising" in sections:
+        parts = []
+        for objective, limit in OBJECTIVES:
+            folder = fresh(results / f"optimising-{objective}")
+            flags = ["--planners", ",".join(PLANNERS + ["sst"]), "--objective", objective,
+                     "--runs", args.runs, "--time-limit", f"{limit:g}", "--workers", args.workers]
+            run([bench, *flags, "--out", folder], stdout=subprocess.DEVNULL)
+            parts.append(f"""### {objective.capitalize()}, {limit:g} s a run
+
+`physplan-bench {" ".join(str(f) for f in flags)}`; the report (summary.md has the pairwise tests
+and the cost at fixed times): `{shown(folder)}`.
+
+{optimising_table(load_records(folder), objective, limit, args.runs)}
+""")
+        written["optimising"] = f"""## An optimising planner: SST on the paper's criteria
+
+{stamp("optimising")}
+SST minimises the objective for its whole time limit; the five paper planners stop at their
+first solution. "Median best" is over every run, a failed run counted as infinite, each cost the
+metric of the run's re-simulated solution. The goal: SST's median at most {COST_GOAL} x the best
+median of the five on every scene, with at least 95 % of its runs solved.
+
+""" + "\n".join(parts)
+
+    if "micro" in sections:
+        data = results / "micro.json"
+        pin = ["taskset", "-c", str((os.cpu_count() or 1) - 1)] if shutil.which("taskset") else []
+        micro_flags = [f"--benchmark_filter={args.micro_filter}", "--benchmark_repetitions=3",
+                       "--benchmark_display_aggregates_only=true"]
+        run([*pin, micro, *micro_flags, f"--benchmark_out={data}",
+             "--benchmark_out_format=json"], stdout=subprocess.DEVNULL)
+        micro_text = run([sys.executable, ROOT / "bench" / "micro" / "figures.py", data],
+                         capture_output=True, text=True).stdout
+        written["micro"] = f"""## Micro-benchmarks
+
+{stamp("micro")}
 `physplan-micro --benchmark_filter={args.micro_filter}`, 3 repetitions, pinned to one core;
 medians of the CPU time (docs/benchmarking.md says what each benchmark times).
 
-{micro_text.strip()}
+{tables_with_rows(micro_text).strip()}
 """
+
+    page = """# Measured figures
+
+Written by bench/results.py. Do not edit: run it again (all sections: about 40 minutes on 2
+cores; `--sections` measures some again and keeps the others). Each section names the command,
+date and commit that measured it; docs/benchmarking.md says how to measure well.
+"""
+    for name in SECTIONS:
+        body = written.get(name, kept.get(name))
+        if body:
+            page += f"\n<!-- section: {name} -->\n" + body.strip("\n") + "\n"
     args.out.write_text(page)
     print(f"wrote {args.out}")
 
