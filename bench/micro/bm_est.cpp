@@ -18,6 +18,7 @@
 
 #include <vector>
 
+#include "common.hpp"
 #include "inputs.hpp"
 #include "physplan/planners/est_density.hpp"
 #include "physplan/rng.hpp"
@@ -68,9 +69,7 @@ void BM_EstAdd(benchmark::State& state, int cells_per_axis) {
     cells = density.grid().size();
   }
   state.SetItemsProcessed(state.iterations() * n);
-  state.counters["per_add"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["per_add"] = physplan::bench::time_per_item(static_cast<double>(n));
   state.counters["cells"] = static_cast<double>(cells);
   state.SetComplexityN(n);
 }

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common.hpp"
 #include "inputs.hpp"
 #include "physplan/grid.hpp"
 #include "physplan/rng.hpp"
@@ -51,12 +52,18 @@ Grid make_grid(int dim) {
   return Grid(std::vector<Real>(static_cast<std::size_t>(dim), kCellSize));
 }
 
+// A grid holding every cell of the cube.
+Grid filled_grid(const CellCube& cube, int dim) {
+  Grid grid = make_grid(dim);
+  for (const CellCoord& c : cube.coords) grid.add(c);
+  return grid;
+}
+
 template <int kDim>
 void BM_GridLocateFind(benchmark::State& state) {
   const std::int64_t n = state.range(0);
   const CellCube cube = cell_cube(n, kDim);
-  Grid grid = make_grid(kDim);
-  for (const CellCoord& c : cube.coords) grid.add(c);
+  const Grid grid = filled_grid(cube, kDim);
   // Points in occupied cells: a random occupied cell, a random offset inside it.
   physplan::Rng rng(5);
   std::vector<Real> points(static_cast<std::size_t>(kPoolSize * kDim));
@@ -92,9 +99,7 @@ void BM_GridAddNew(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * n);
-  state.counters["per_add"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["per_add"] = physplan::bench::time_per_item(static_cast<double>(n));
   state.SetComplexityN(n);
 }
 
@@ -102,8 +107,7 @@ template <int kDim>
 void BM_GridAddExisting(benchmark::State& state) {
   const std::int64_t n = state.range(0);
   const CellCube cube = cell_cube(n, kDim);
-  Grid grid = make_grid(kDim);
-  for (const CellCoord& c : cube.coords) grid.add(c);
+  Grid grid = filled_grid(cube, kDim);
   physplan::Rng rng(7);
   std::vector<CellCoord> queries;
   for (std::int64_t i = 0; i < kPoolSize; ++i)
@@ -122,29 +126,16 @@ void cell_counts(benchmark::internal::Benchmark* b) {
   b->ArgName("cells")->RangeMultiplier(8)->Range(1 << 6, 1 << 18);
 }
 
-}  // namespace
+// Find and add are constant-time; adding n new cells is linear.
+const int kRegistered = [] {
+  using physplan::bench::register_fitted;
+  register_fitted("GridLocateFind/d2", BM_GridLocateFind<2>, cell_counts, benchmark::o1);
+  register_fitted("GridLocateFind/d4", BM_GridLocateFind<4>, cell_counts, benchmark::o1);
+  register_fitted("GridAdd/new/d2", BM_GridAddNew<2>, cell_counts, benchmark::oN);
+  register_fitted("GridAdd/new/d4", BM_GridAddNew<4>, cell_counts, benchmark::oN);
+  register_fitted("GridAdd/existing/d2", BM_GridAddExisting<2>, cell_counts, benchmark::o1);
+  register_fitted("GridAdd/existing/d4", BM_GridAddExisting<4>, cell_counts, benchmark::o1);
+  return 0;
+}();
 
-BENCHMARK_TEMPLATE(BM_GridLocateFind, 2)
-    ->Name("GridLocateFind/d2")
-    ->Apply(cell_counts)
-    ->Complexity(benchmark::o1);
-BENCHMARK_TEMPLATE(BM_GridLocateFind, 4)
-    ->Name("GridLocateFind/d4")
-    ->Apply(cell_counts)
-    ->Complexity(benchmark::o1);
-BENCHMARK_TEMPLATE(BM_GridAddNew, 2)
-    ->Name("GridAdd/new/d2")
-    ->Apply(cell_counts)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_GridAddNew, 4)
-    ->Name("GridAdd/new/d4")
-    ->Apply(cell_counts)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_GridAddExisting, 2)
-    ->Name("GridAdd/existing/d2")
-    ->Apply(cell_counts)
-    ->Complexity(benchmark::o1);
-BENCHMARK_TEMPLATE(BM_GridAddExisting, 4)
-    ->Name("GridAdd/existing/d4")
-    ->Apply(cell_counts)
-    ->Complexity(benchmark::o1);
+}  // namespace

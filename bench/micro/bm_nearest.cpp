@@ -14,8 +14,10 @@
 // rows fit the times against n: O(n) for the scan, O(log n) a query for the k-d tree.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <vector>
 
+#include "common.hpp"
 #include "heap_counter.hpp"
 #include "inputs.hpp"
 #include "physplan/nearest.hpp"
@@ -30,13 +32,20 @@ using physplan::bench::random_keys;
 
 constexpr std::int64_t kQueryCount = 4096;  // distinct queries, cycled (a power of two)
 
+// A structure of kind kKind holding the first n keys of `keys`, key i under id i.
+template <NearestKind kKind, int kDim>
+std::unique_ptr<physplan::NearestNeighbours> filled(const std::vector<Real>& keys, std::int64_t n) {
+  auto nn = physplan::make_nearest(kKind, kDim);
+  for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+  return nn;
+}
+
 // One nearest() a timed iteration, against the n keys of `keys`, the queries cycled.
 template <NearestKind kKind, int kDim>
 void time_queries(benchmark::State& state, const std::vector<Real>& keys) {
   const std::int64_t n = state.range(0);
   const std::vector<Real> queries = random_keys(kQueryCount, kDim, 2);
-  const auto nn = physplan::make_nearest(kKind, kDim);
-  for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+  const auto nn = filled<kKind, kDim>(keys, n);
 
   std::int64_t q = 0;
   for (auto _ : state) {
@@ -69,75 +78,45 @@ void BM_NearestInsert(benchmark::State& state) {
   const std::vector<Real> keys = random_keys(n, kDim, 1);
 
   for (auto _ : state) {
-    const auto nn = physplan::make_nearest(kKind, kDim);
-    for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
+    const auto nn = filled<kKind, kDim>(keys, n);
     benchmark::DoNotOptimize(nn->size());
     benchmark::ClobberMemory();
   }
   // Allocations per insertion, counted on one more build outside the timed loop.
   const auto before = physplan::bench::heap_counts();
-  {
-    const auto nn = physplan::make_nearest(kKind, kDim);
-    for (std::int64_t i = 0; i < n; ++i) nn->add(key_at(keys, i, kDim), static_cast<Index>(i));
-  }
+  { const auto nn = filled<kKind, kDim>(keys, n); }
   state.counters["allocs"] =
       static_cast<double>(physplan::bench::heap_counts().allocations - before.allocations) /
       static_cast<double>(n);
   state.SetItemsProcessed(state.iterations() * n);
-  state.counters["per_insert"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["per_insert"] = physplan::bench::time_per_item(static_cast<double>(n));
   state.SetComplexityN(n);
 }
 
-// Range(1 << 10, 1 << 17) with multiplier 4, plus 10k and 100k so that those figures can be read
-// directly; listed in increasing order so the output reads top to bottom.
-void sizes(benchmark::internal::Benchmark* b) {
-  b->ArgName("n");
-  for (std::int64_t n : {1 << 10, 1 << 12, 10000, 1 << 14, 1 << 16, 100000, 1 << 17}) b->Arg(n);
-}
+// In the order the output lists them: each structure at key dimensions 2 and 4.
+const int kRegistered = [] {
+  using physplan::bench::key_counts;
+  using physplan::bench::register_fitted;
+  using enum NearestKind;
+  register_fitted("NearestQuery/linear/d2", BM_NearestQuery<kLinear, 2>, key_counts, benchmark::oN);
+  register_fitted("NearestQuery/kdtree/d2", BM_NearestQuery<kKdTree, 2>, key_counts,
+                  benchmark::oLogN);
+  register_fitted("NearestQuery/linear/d4", BM_NearestQuery<kLinear, 4>, key_counts, benchmark::oN);
+  register_fitted("NearestQuery/kdtree/d4", BM_NearestQuery<kKdTree, 4>, key_counts,
+                  benchmark::oLogN);
+  register_fitted("NearestQueryOutside/kdtree/d2", BM_NearestQueryOutside<kKdTree, 2>, key_counts,
+                  benchmark::oLogN);
+  register_fitted("NearestQueryOutside/kdtree/d4", BM_NearestQueryOutside<kKdTree, 4>, key_counts,
+                  benchmark::oLogN);
+  register_fitted("NearestInsert/linear/d2", BM_NearestInsert<kLinear, 2>, key_counts,
+                  benchmark::oN);
+  register_fitted("NearestInsert/kdtree/d2", BM_NearestInsert<kKdTree, 2>, key_counts,
+                  benchmark::oNLogN);
+  register_fitted("NearestInsert/linear/d4", BM_NearestInsert<kLinear, 4>, key_counts,
+                  benchmark::oN);
+  register_fitted("NearestInsert/kdtree/d4", BM_NearestInsert<kKdTree, 4>, key_counts,
+                  benchmark::oNLogN);
+  return 0;
+}();
 
 }  // namespace
-
-BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kLinear, 2)
-    ->Name("NearestQuery/linear/d2")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kKdTree, 2)
-    ->Name("NearestQuery/kdtree/d2")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oLogN);
-BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kLinear, 4)
-    ->Name("NearestQuery/linear/d4")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_NearestQuery, NearestKind::kKdTree, 4)
-    ->Name("NearestQuery/kdtree/d4")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oLogN);
-
-BENCHMARK_TEMPLATE(BM_NearestQueryOutside, NearestKind::kKdTree, 2)
-    ->Name("NearestQueryOutside/kdtree/d2")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oLogN);
-BENCHMARK_TEMPLATE(BM_NearestQueryOutside, NearestKind::kKdTree, 4)
-    ->Name("NearestQueryOutside/kdtree/d4")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oLogN);
-
-BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kLinear, 2)
-    ->Name("NearestInsert/linear/d2")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kKdTree, 2)
-    ->Name("NearestInsert/kdtree/d2")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oNLogN);
-BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kLinear, 4)
-    ->Name("NearestInsert/linear/d4")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_NearestInsert, NearestKind::kKdTree, 4)
-    ->Name("NearestInsert/kdtree/d4")
-    ->Apply(sizes)
-    ->Complexity(benchmark::oNLogN);

@@ -19,8 +19,10 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "common.hpp"
 #include "heap_counter.hpp"
 #include "physplan/planners/rrt.hpp"
 #include "physplan/rng.hpp"
@@ -71,8 +73,7 @@ void BM_PointMassPropagate(benchmark::State& state, const std::string& scene) {
     i = (i + 1) & (kPoolSize - 1);
   }
   state.SetItemsProcessed(state.iterations() * steps);
-  state.counters["per_step"] = benchmark::Counter(
-      steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_step"] = physplan::bench::time_per_item(steps);
 }
 
 void BM_SteadyClockNow(benchmark::State& state) {
@@ -153,39 +154,24 @@ void register_rrt_step(const char* scene) {
   }
 }
 
+const char* const kScenes[] = {"open_field", "narrow_passage"};
+
 const int kRegistered = [] {
-  register_rrt_step("open_field");
-  register_rrt_step("narrow_passage");
+  for (const char* scene : kScenes) register_rrt_step(scene);
+  for (const std::string scene : kScenes)
+    benchmark::RegisterBenchmark(("PointMassPropagate/" + scene).c_str(), BM_PointMassPropagate,
+                                 scene)
+        ->ArgName("steps")
+        ->Arg(1)
+        ->Arg(10);
+  benchmark::RegisterBenchmark("PlannerClock/steady_clock_now", BM_SteadyClockNow);
+  for (const std::string scene : kScenes)
+    for (const auto& [kind, name] : {std::pair{physplan::NearestKind::kKdTree, "kdtree"},
+                                     std::pair{physplan::NearestKind::kLinear, "linear"}})
+      benchmark::RegisterBenchmark(("RrtSolve/" + scene + "/" + name).c_str(), BM_RrtSolve, scene,
+                                   kind)
+          ->Unit(benchmark::kMillisecond);
   return 0;
 }();
 
 }  // namespace
-
-BENCHMARK_CAPTURE(BM_PointMassPropagate, open_field, std::string("open_field"))
-    ->Name("PointMassPropagate/open_field")
-    ->ArgName("steps")
-    ->Arg(1)
-    ->Arg(10);
-BENCHMARK_CAPTURE(BM_PointMassPropagate, narrow_passage, std::string("narrow_passage"))
-    ->Name("PointMassPropagate/narrow_passage")
-    ->ArgName("steps")
-    ->Arg(1)
-    ->Arg(10);
-BENCHMARK(BM_SteadyClockNow)->Name("PlannerClock/steady_clock_now");
-
-BENCHMARK_CAPTURE(BM_RrtSolve, open_field_kdtree, std::string("open_field"),
-                  physplan::NearestKind::kKdTree)
-    ->Name("RrtSolve/open_field/kdtree")
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RrtSolve, open_field_linear, std::string("open_field"),
-                  physplan::NearestKind::kLinear)
-    ->Name("RrtSolve/open_field/linear")
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RrtSolve, narrow_passage_kdtree, std::string("narrow_passage"),
-                  physplan::NearestKind::kKdTree)
-    ->Name("RrtSolve/narrow_passage/kdtree")
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RrtSolve, narrow_passage_linear, std::string("narrow_passage"),
-                  physplan::NearestKind::kLinear)
-    ->Name("RrtSolve/narrow_passage/linear")
-    ->Unit(benchmark::kMillisecond);

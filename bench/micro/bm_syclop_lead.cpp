@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common.hpp"
 #include "physplan/planners/syclop/decomposition.hpp"
 #include "physplan/planners/syclop/lead.hpp"
 #include "physplan/rng.hpp"
@@ -117,9 +118,7 @@ void BM_SyclopFreeVolume(benchmark::State& state) {
     benchmark::DoNotOptimize(d.free_volume(0));
   }
   state.SetItemsProcessed(state.iterations() * checks);  // validity checks per second
-  state.counters["per_check"] = benchmark::Counter(
-      static_cast<double>(checks),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_check"] = physplan::bench::time_per_item(static_cast<double>(checks));
   state.SetComplexityN(state.range(0) * state.range(0));
 }
 

@@ -13,6 +13,7 @@
 
 #include <vector>
 
+#include "common.hpp"
 #include "heap_counter.hpp"
 #include "inputs.hpp"
 #include "physplan/nearest.hpp"
@@ -63,9 +64,7 @@ void BM_TreeAdd(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * n);
   state.SetBytesProcessed(state.iterations() * n * static_cast<std::int64_t>(bytes_per_node));
-  state.counters["per_add"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["per_add"] = physplan::bench::time_per_item(static_cast<double>(n));
   state.SetComplexityN(n);
 }
 
@@ -92,9 +91,7 @@ void BM_TreePathTo(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * segments);
-  state.counters["per_segment"] = benchmark::Counter(
-      static_cast<double>(segments),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_segment"] = physplan::bench::time_per_item(static_cast<double>(segments));
   const auto before = heap_counts();
   {
     const physplan::ControlPath path = tree.path_to(leaf, 0.1);
@@ -144,42 +141,24 @@ void BM_TreeMemory(benchmark::State& state) {
   state.counters["over_state_B"] = tree_heap + kd_heap - state_bytes;  // goal: <= 64
 }
 
-void add_sizes(benchmark::internal::Benchmark* b) {
-  b->ArgName("n");
-  for (std::int64_t n : {1 << 10, 1 << 12, 10000, 1 << 14, 1 << 16, 100000, 1 << 17}) b->Arg(n);
+void path_lengths(benchmark::internal::Benchmark* b) {
+  b->ArgName("segments")->RangeMultiplier(4)->Range(4, 1024);
 }
 
+// Adding n nodes and extracting a path of L segments are both linear.
+const int kRegistered = [] {
+  using physplan::bench::key_counts;
+  using physplan::bench::register_fitted;
+  register_fitted("TreeAdd/d4", BM_TreeAdd<4, false>, key_counts, benchmark::oN);
+  register_fitted("TreeAdd/d70", BM_TreeAdd<70, false>, key_counts, benchmark::oN);
+  register_fitted("TreeAdd/d4/reserved", BM_TreeAdd<4, true>, key_counts, benchmark::oN);
+  register_fitted("TreeAdd/d70/reserved", BM_TreeAdd<70, true>, key_counts, benchmark::oN);
+  register_fitted("TreePathTo/d4", BM_TreePathTo<4>, path_lengths, benchmark::oN);
+  register_fitted("TreePathTo/d70", BM_TreePathTo<70>, path_lengths, benchmark::oN);
+  return 0;
+}();
+
 }  // namespace
-
-BENCHMARK_TEMPLATE(BM_TreeAdd, 4, false)
-    ->Name("TreeAdd/d4")
-    ->Apply(add_sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_TreeAdd, 70, false)
-    ->Name("TreeAdd/d70")
-    ->Apply(add_sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_TreeAdd, 4, true)
-    ->Name("TreeAdd/d4/reserved")
-    ->Apply(add_sizes)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_TreeAdd, 70, true)
-    ->Name("TreeAdd/d70/reserved")
-    ->Apply(add_sizes)
-    ->Complexity(benchmark::oN);
-
-BENCHMARK_TEMPLATE(BM_TreePathTo, 4)
-    ->Name("TreePathTo/d4")
-    ->ArgName("segments")
-    ->RangeMultiplier(4)
-    ->Range(4, 1024)
-    ->Complexity(benchmark::oN);
-BENCHMARK_TEMPLATE(BM_TreePathTo, 70)
-    ->Name("TreePathTo/d70")
-    ->ArgName("segments")
-    ->RangeMultiplier(4)
-    ->Range(4, 1024)
-    ->Complexity(benchmark::oN);
 
 BENCHMARK_TEMPLATE(BM_TreeMemory, 4, 4)
     ->Name("TreeMemory/d4")
