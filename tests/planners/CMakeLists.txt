@@ -14,3 +14,10 @@ set(physplan_coursework_01 ${PROJECT_SOURCE_DIR}/tutorials/coursework/01_est_sel
 physplan_add_test(test_coursework_est SOURCES test_coursework_est.cpp
   ${physplan_coursework_01}/student_est.cpp LIBS physplan::planners)
 target_include_directories(test_coursework_est PRIVATE ${physplan_coursework_01})
+# Assignment 04's given part, with the teacher's iterate(), against the library's RRT.
+set(physplan_coursework_04 ${PROJECT_SOURCE_DIR}/tutorials/coursework/04_through_the_door)
+physplan_add_test(test_coursework_rrt SOURCES test_coursework_rrt.cpp
+  ${physplan_coursework_04}/push_rrt.cpp
+  ${PROJECT_SOURCE_DIR}/tutorials/coursework/teacher/04_through_the_door/iterate.cpp
+  LIBS physplan::planners)
+target_include_directories(test_coursework_rrt PRIVATE ${physplan_coursework_04})

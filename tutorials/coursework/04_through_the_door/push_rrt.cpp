@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// PushRrt, all but iterate() (iterate.cpp): settings, the tree, the registry entry.
+// PushRrt, all but iterate() (iterate.cpp): settings, the tree, the registry entry. It is the
+// library's RRT written out (planners/src/rrt.cpp); tests/planners/test_coursework_rrt.cpp keeps
+// the two growing the same tree.
 #include "push_rrt.hpp"
 
 #include <memory>
