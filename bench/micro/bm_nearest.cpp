@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "common.hpp"
@@ -93,29 +94,29 @@ void BM_NearestInsert(benchmark::State& state) {
   state.SetComplexityN(n);
 }
 
-// In the order the output lists them: each structure at key dimensions 2 and 4.
-const int kRegistered = [] {
+// Query, query from outside the keys' hull (the k-d tree only) and insert, for one structure and
+// key dimension, each fitted to the structure's complexity: a scan is linear in n, the k-d tree
+// logarithmic per query (n log n to build).
+template <NearestKind kKind, int kDim>
+void register_structure(const char* kind) {
   using physplan::bench::key_counts;
   using physplan::bench::register_fitted;
-  using enum NearestKind;
-  register_fitted("NearestQuery/linear/d2", BM_NearestQuery<kLinear, 2>, key_counts, benchmark::oN);
-  register_fitted("NearestQuery/kdtree/d2", BM_NearestQuery<kKdTree, 2>, key_counts,
-                  benchmark::oLogN);
-  register_fitted("NearestQuery/linear/d4", BM_NearestQuery<kLinear, 4>, key_counts, benchmark::oN);
-  register_fitted("NearestQuery/kdtree/d4", BM_NearestQuery<kKdTree, 4>, key_counts,
-                  benchmark::oLogN);
-  register_fitted("NearestQueryOutside/kdtree/d2", BM_NearestQueryOutside<kKdTree, 2>, key_counts,
-                  benchmark::oLogN);
-  register_fitted("NearestQueryOutside/kdtree/d4", BM_NearestQueryOutside<kKdTree, 4>, key_counts,
-                  benchmark::oLogN);
-  register_fitted("NearestInsert/linear/d2", BM_NearestInsert<kLinear, 2>, key_counts,
-                  benchmark::oN);
-  register_fitted("NearestInsert/kdtree/d2", BM_NearestInsert<kKdTree, 2>, key_counts,
-                  benchmark::oNLogN);
-  register_fitted("NearestInsert/linear/d4", BM_NearestInsert<kLinear, 4>, key_counts,
-                  benchmark::oN);
-  register_fitted("NearestInsert/kdtree/d4", BM_NearestInsert<kKdTree, 4>, key_counts,
-                  benchmark::oNLogN);
+  const bool kd = kKind == NearestKind::kKdTree;
+  const std::string at = std::string("/") + kind + "/d" + std::to_string(kDim);
+  register_fitted("NearestQuery" + at, BM_NearestQuery<kKind, kDim>, key_counts,
+                  kd ? benchmark::oLogN : benchmark::oN);
+  if (kd)
+    register_fitted("NearestQueryOutside" + at, BM_NearestQueryOutside<kKind, kDim>, key_counts,
+                    benchmark::oLogN);
+  register_fitted("NearestInsert" + at, BM_NearestInsert<kKind, kDim>, key_counts,
+                  kd ? benchmark::oNLogN : benchmark::oN);
+}
+
+const int kRegistered = [] {
+  register_structure<NearestKind::kLinear, 2>("linear");
+  register_structure<NearestKind::kKdTree, 2>("kdtree");
+  register_structure<NearestKind::kLinear, 4>("linear");
+  register_structure<NearestKind::kKdTree, 4>("kdtree");
   return 0;
 }();
 

@@ -8,6 +8,7 @@
 
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/physics/scene.hpp"
+#include "physplan/testing_support/refusal.hpp"
 
 namespace physplan::knowledge {
 namespace {
@@ -188,12 +189,8 @@ TEST(SceneA, NothingIsConstrainedAndTheGoalIsFree) {
 }
 
 TEST(RuleTolerances, RejectBadValuesNamingTheField) {
-  try {
-    axis_only_rule({.face_angle_deg = 95.0});
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("face_angle_deg"), std::string::npos);
-  }
+  testing_support::expect_refusal_naming("face_angle_deg",
+                                         [] { axis_only_rule({.face_angle_deg = 95.0}); });
   EXPECT_THROW(axis_only_rule({.max_drift = -1.0}), std::invalid_argument);
 }
 

@@ -2,4 +2,4 @@
 physplan_add_test(test_lib
   SOURCES test_rng.cpp test_spaces.cpp test_nearest.cpp test_tree_grid.cpp test_point_mass.cpp
           test_planner.cpp test_svg.cpp
-  LIBS physplan::core physplan::test_support)
+  LIBS physplan::core physplan::testing_support)

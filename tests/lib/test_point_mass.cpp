@@ -5,7 +5,7 @@
 
 #include "physplan/replay.hpp"
 #include "physplan/systems/point_mass.hpp"
-#include "physplan/test_support/propagated_path.hpp"
+#include "physplan/testing_support/propagated_path.hpp"
 
 namespace physplan {
 namespace {
@@ -72,7 +72,7 @@ TEST(Replay, ReproducesAHandMadePathBitForBit) {
   const Problem problem = system.problem();
   const std::vector<Real> controls{1, 1, 0.5, -0.2, -1, 1};
   const std::vector<int> steps{8, 8, 8};
-  test_support::PropagatedPath made = test_support::propagate_path(problem, controls, steps);
+  testing_support::PropagatedPath made = testing_support::propagate_path(problem, controls, steps);
   ASSERT_TRUE(made.all_steps_valid());
   ControlPath& path = made.path;
   const ReplayReport report = replay(problem, path);
@@ -121,7 +121,7 @@ TEST(Execute, ReplayHandsOutTheExecutionItChecked) {
   const Problem problem = system.problem();
   const std::vector<Real> controls{1, 1, 0.5, -0.2};
   const std::vector<int> steps{8, 6};
-  const ControlPath path = test_support::propagate_path(problem, controls, steps).path;
+  const ControlPath path = testing_support::propagate_path(problem, controls, steps).path;
   const Execution direct = execute(problem, problem.start, path.controls, path.steps);
   Execution handed;
   const ReplayReport report = replay(problem, path, ReplayMode::kChained, &handed);

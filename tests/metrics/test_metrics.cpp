@@ -12,14 +12,14 @@
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/metrics/summary.hpp"
 #include "physplan/systems/point_mass.hpp"
-#include "physplan/test_support/propagated_path.hpp"
+#include "physplan/testing_support/propagated_path.hpp"
 
 namespace physplan::metrics {
 namespace {
 
 using point_mass::PointMassSystem;
-using test_support::propagate_path;
-using test_support::PropagatedPath;
+using testing_support::propagate_path;
+using testing_support::PropagatedPath;
 
 // One segment of constant force F from rest in free space, duration T = n dt:
 // distance covered eps = F T^2 / (2 m); action = |F| T eps; power = F . d / T = |F| eps / T.

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "physplan/physics/scene.hpp"
+#include "room.hpp"
 #include "scene_error.hpp"
 
 namespace pp = physplan::physics;
@@ -27,13 +28,7 @@ std::string room(const std::string& bodies, const std::string& more = "",
          robot +
          "\n"
          "goal: {position: [100, 100], radius: 10}\n" +
-         more +
-         "bodies:\n"
-         "  - {name: south, shape: box, size: [300, 2, 50], pose: [0, -150, 0], category: fixed}\n"
-         "  - {name: north, shape: box, size: [300, 2, 50], pose: [0, 150, 0], category: fixed}\n"
-         "  - {name: west, shape: box, size: [2, 300, 50], pose: [-150, 0, 0], category: fixed}\n"
-         "  - {name: east, shape: box, size: [2, 300, 50], pose: [150, 0, 0], category: fixed}\n" +
-         bodies;
+         more + "bodies:\n" + physplan::testing_support::kRoomWalls + bodies;
 }
 
 std::string cube(const std::string& name, double x, double y, double yaw = 0.0,

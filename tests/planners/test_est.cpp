@@ -13,6 +13,7 @@
 #include "physplan/planners/est.hpp"
 #include "physplan/replay.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "physplan/testing_support/refusal.hpp"
 #include "planner_test_support.hpp"
 
 namespace physplan {
@@ -155,12 +156,7 @@ TEST(EstSettings, RejectBadValuesNamingTheField) {
            {"goal_bias", {.goal_bias = -0.5}},
            {"goal_control_samples", {.goal_control_samples = 0}},
            {"cells_per_axis", {.cells_per_axis = 0}}}) {
-    try {
-      Est est(system.problem(), settings);
-      ADD_FAILURE() << "accepted a bad " << field;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    testing_support::expect_refusal_naming(field, [&] { Est(system.problem(), settings); });
   }
 }
 

@@ -14,6 +14,7 @@
 #include "physplan/planners/kpiece.hpp"
 #include "physplan/replay.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "physplan/testing_support/refusal.hpp"
 #include "planner_test_support.hpp"
 
 namespace physplan {
@@ -180,12 +181,7 @@ TEST(KpieceSettings, RejectBadValuesNamingTheField) {
            {"max_close_samples", {.max_close_samples = 0}},
            {"covered_keep_probability", {.covered_keep_probability = -0.1}},
            {"cells_per_axis", {.cells_per_axis = 0}}}) {
-    try {
-      Kpiece kpiece(system.problem(), settings);
-      ADD_FAILURE() << "accepted a bad " << field;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    testing_support::expect_refusal_naming(field, [&] { Kpiece(system.problem(), settings); });
   }
 }
 

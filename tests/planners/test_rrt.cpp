@@ -9,6 +9,7 @@
 #include "physplan/planners/rrt.hpp"
 #include "physplan/replay.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "physplan/testing_support/refusal.hpp"
 
 namespace physplan {
 namespace {
@@ -115,18 +116,10 @@ TEST(Rrt, InvalidStartIsAStatusNotAnException) {
 
 TEST(RrtSettings, RejectBadValuesNamingTheField) {
   PointMassSystem system(point_mass::open_field());
-  try {
-    Rrt rrt(system.problem(), {.goal_bias = 1.5});
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("goal_bias"), std::string::npos) << e.what();
-  }
-  try {
-    Rrt rrt(system.problem(), {.control_samples = 0});
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("control_samples"), std::string::npos) << e.what();
-  }
+  testing_support::expect_refusal_naming("goal_bias",
+                                         [&] { Rrt(system.problem(), {.goal_bias = 1.5}); });
+  testing_support::expect_refusal_naming("control_samples",
+                                         [&] { Rrt(system.problem(), {.control_samples = 0}); });
 }
 
 TEST(Budget, AnEmptyBudgetIsRejected) {

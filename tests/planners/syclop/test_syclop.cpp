@@ -13,6 +13,7 @@
 #include "physplan/planners/registry.hpp"
 #include "physplan/planners/syclop/syclop.hpp"
 #include "physplan/systems/point_mass.hpp"
+#include "physplan/testing_support/refusal.hpp"
 #include "syclop_test_support.hpp"
 
 namespace physplan {
@@ -294,12 +295,10 @@ TEST(Syclop, RejectsBadSettingsNamingTheField) {
                                                           {"restart_after", "2000000000"},
                                                           {"restart_after", "1.5"},
                                                           {"restart_after", "often"}}) {
-      try {
+      SCOPED_TRACE(std::string(name) + ": " + key + " = " + value);
+      testing_support::expect_refusal_naming(key, [&] {
         make_planner(name, system.problem(), {{key, value}});
-        ADD_FAILURE() << name << " accepted " << key << " = " << value;
-      } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-      }
+      });
     }
   }
   EXPECT_NO_THROW(make_planner("syclop-rrt", system.problem(), {{"nearest", "linear"}}));

@@ -11,7 +11,7 @@
 #include "physplan/control_path.hpp"
 #include "physplan/problem.hpp"
 
-namespace physplan::test_support {
+namespace physplan::testing_support {
 
 /// A path and what its propagation gave.
 struct PropagatedPath {
@@ -61,4 +61,4 @@ inline PropagatedPath propagate_path(const Problem& problem, std::span<const Rea
   return propagate_path(problem, problem.start, controls, steps);
 }
 
-}  // namespace physplan::test_support
+}  // namespace physplan::testing_support
