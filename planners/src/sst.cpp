@@ -24,7 +24,9 @@ void SstSettings::validate() const {
 
 namespace {
 
-// The diagonal of the box the metric embedding of every in-bounds state lies in.
+// The diagonal of the box the metric embedding of every in-bounds state lies in. delta_BN and
+// delta_s are fractions of it (a deviation: the paper gives them in state units), so that one
+// default fits the point mass and the push scenes.
 Real metric_diagonal(const StateSpace& space) {
   Real sum = 0.0;
   for (int a = 0; a < space.metric_dimension(); ++a) {
@@ -90,10 +92,14 @@ StepOutcome Sst::iterate() {
   // Step 2: x_selected, the cheapest active node within delta_BN of x_rand (or the nearest).
   const Index x_selected = select(x_rand_);
 
-  // Step 3: a random control for a random duration from x_selected, valid for all of it; an
-  // active node whose last extensions all failed (not cut short by solve()'s time limit) is
-  // retired as a dead end. Then the cost, and the bound: a node no cheaper than the best
-  // solution cannot lead to a better one.
+  // Step 3: a random control for a random duration from x_selected, valid for all of it (not
+  // only a prefix, as in physplan's RRT). An active node whose last extensions all failed (not
+  // cut short by solve()'s time limit) is retired as a dead end (a deviation): in a push world
+  // under the paper's rules a valid state can have no valid successor (a door sliding off its
+  // axis fails the next step whatever the robot does), and as the one active node of its ball,
+  // nearest to much of the unexplored space, it would take the selection for ever. Then the
+  // cost, and the bound (a deviation, as in the authors' own implementation): with costs that
+  // are never negative, a node no cheaper than the best solution cannot lead to a better one.
   problem_.control_space->sample_uniform(rng_, u_);
   const int requested = sample_steps();
   const int steps =
@@ -111,7 +117,9 @@ StepOutcome Sst::iterate() {
   if (!(cost < best_cost_)) return StepOutcome::kContinue;
 
   // Step 4: a solution. It is cheaper than the last (step 3), so it is the best one: a leaf
-  // outside the witnesses, where it replaces the last best.
+  // outside the witnesses, where it replaces the last best. (A deviation: in the paper it
+  // competes like any node, so a cheaper node just outside the goal, within delta_s of it,
+  // would discard a solution; and what follows it only costs more, so it is never extended.)
   const Real goal_distance = problem_.goal->distance(x_new_);
   if (problem_.goal->is_satisfied(x_new_)) {
     set_best(add_node(x_selected, x_new_, u_, steps, cost, tail, kNoIndex), goal_distance);
@@ -150,6 +158,9 @@ StepOutcome Sst::iterate() {
 // witness nearest x_rand (at distance d_w), has a representative, that is d_w + 2 delta_s; a
 // witness whose representative was retired (step 3) may make the search look farther.
 // Ties go to the smallest id, so the answer does not depend on the nearest-neighbour structure.
+// (A deviation: the paper keeps the active nodes in a structure of their own; the witnesses'
+// answers are the same, exactly. Step 5's query, with surroundings, uses a second structure over
+// the whole keys.)
 Index Sst::select(StateView x_rand) {
   const Index w_near = witnesses_->nearest(x_rand);
   const Real d_near = std::sqrt(squared_distance(witness_key(w_near).first(key_dim_), x_rand));
@@ -212,6 +223,10 @@ Index Sst::add_witness(StateView key) {
   return w;
 }
 
+// A witness's key: the state's metric and, where the problem has them, its surroundings (a
+// deviation; a push world: every movable body's position), so that a state with a cube pushed
+// aside is no rival of one with the cube still in the way and pruning keeps a push's progress.
+// The selection (step 2) measures the metric alone.
 void Sst::witness_key_of(StateView x, MutableStateView key) const {
   problem_.state_space->to_metric(x, key.first(key_dim_));
   if (problem_.surroundings != nullptr) problem_.surroundings->project(x, key.subspan(key_dim_));
@@ -238,7 +253,8 @@ void Sst::retire(Index node) {
   prune_from(node);
 }
 
-// The result's node counts as one more child of its own, so that pruning keeps its path.
+// The result's node counts as one more child of its own, so that pruning keeps its path (a
+// deviation: the paper may prune it).
 void Sst::set_best(Index node, Real goal_distance) {
   const Index old = best_node_;
   best_node_ = node;

@@ -2,53 +2,27 @@
 /// @file
 /// Stable Sparse RRT (SST): an RRT that grows from the cheapest node near each random sample and
 /// keeps, in each small ball of the state space (a witness's), only the node that reached it most
-/// cheaply. It keeps improving its solution after the first one, towards the optimal cost.
+/// cheaply, so that its solution keeps improving towards the optimal cost.
 ///
 /// Y. Li, Z. Littlefield and K. E. Bekris, "Asymptotically optimal sampling-based kinodynamic
 /// planning", International Journal of Robotics Research 35(5), 2016: the planner SST.
 ///
 /// One iteration (step()):
 ///   1. Sample x_rand: with probability goal_bias from the goal region, else uniformly.
-///   2. Best-first selection: x_selected is the cheapest active node within delta_BN of x_rand,
-///      or, if there is none, the active node nearest to it.
-///   3. Apply a random control u for a random duration (min..max steps) from x_selected; if
-///      every step is valid (not only a prefix, as in physplan's RRT), the end is x_new, and its
-///      cost x_selected's plus the segment's, under the objective (physplan/cost.hpp). An
-///      active node whose last dead_end_failures extensions all failed is retired: its witness
-///      loses its representative.
-///   4. If x_new satisfies the goal, it is the best solution (it is cheaper than the last, by
-///      step 3): its cost and time are recorded, and it replaces the last best. Stop if it costs
-///      at most cost_threshold; else go on improving until the budget ends.
-///   5. Else, is x_new locally the best? Its witness is the witness nearest to it, or x_new
-///      itself if none lies within delta_s. x_new is kept only if it is cheaper than the
-///      witness's representative (if the witness has one).
-///   6. Prune dominated nodes: x_new becomes an active node and the witness's representative; the
-///      old representative turns inactive, and it and its ancestors are deleted while each is an
-///      inactive leaf.
+///   2. x_selected: the cheapest active node within delta_BN of x_rand, else the nearest one.
+///   3. A random control for a random duration from x_selected; if every step is valid, the end
+///      is x_new, at x_selected's cost plus the segment's (the objective; physplan/cost.hpp).
+///   4. If x_new satisfies the goal, it is the new best solution; stop at cost_threshold.
+///   5. Else x_new is kept only if it is cheaper than the representative of its witness (the
+///      witness nearest it within delta_s, or x_new itself as a new witness).
+///   6. Prune: x_new represents the witness; the old representative turns inactive and is
+///      deleted, with its ancestors, while each is an inactive leaf.
 ///
-/// Deviations from the paper:
-///   - delta_BN and delta_s are given as fractions of the diagonal of the metric embedding's box,
-///     so that one default fits the point mass and the push scenes.
-///   - A node that costs no less than the best solution is not kept: with non-negative costs it
-///     cannot lead to a cheaper one (the authors' own implementation does the same).
-///   - A node in the goal takes no part in the witnesses and is never extended (what follows it
-///     only costs more). In the paper it competes like any node, so a cheaper node just outside
-///     the goal, within delta_s of it, would discard a solution.
-///   - The node the result returns (the best solution; before one, the node nearest the goal) is
-///     never deleted, so that pruning cannot lose the best path.
-///   - Dead ends are retired (step 3). In a push world under the paper's rules a valid state can
-///     have no valid successor at all (a door sliding off its axis fails the next step whatever
-///     the robot does); as the one active node of its ball, and the nearest to much of the
-///     unexplored space, such a node would take the selection for ever.
-///   - Witnesses compare states in the metric and, where the problem has them, in its
-///     surroundings (Problem::surroundings; a push world: every movable body's position): a
-///     state with a cube pushed aside is no rival of one with the cube still in the way, so
-///     pruning keeps the progress of a push. The selection (step 2) measures the metric alone.
-///   - The active nodes are found through the witnesses: every active node is the representative
-///     of a witness within delta_s of it, so a nearest-neighbour structure over the witnesses'
-///     metric keys answers the selection's queries exactly (and step 5's, unless there are
-///     surroundings: then a second one over the whole keys does).
-///   - SST*, which also shrinks the two radii over time, is not implemented.
+/// Deviations (sst.cpp says why at each): delta_BN and delta_s are fractions of the metric box's
+/// diagonal; a node no cheaper than the best solution is dropped; a node in the goal is neither a
+/// witness nor extended; the result's node is never pruned; a node whose last dead_end_failures
+/// extensions failed is retired (step 3); witnesses also compare Problem::surroundings; the active
+/// nodes are found through the witnesses; SST* (shrinking radii) is not implemented.
 #pragma once
 
 #include <cstdint>
