@@ -63,8 +63,8 @@ OdeOnlyWorld::OdeOnlyWorld(const pp::Scene& scene) : scene_(scene) {
                    scene.world.gravity.z());
   dWorldSetERP(world_, scene.world.erp);
   dWorldSetCFM(world_, scene.world.cfm);
-  // A simple space: with about 15 geoms it beats a hash space (8.9 against 11.5 us a step on
-  // paper_a), so the floor is the faster of the two.
+  // A simple space: with about 15 geoms it steps faster than a hash space (OdeFloor with
+  // dHashSpaceCreate shows it), so the floor is the faster of the two.
   space_ = dSimpleSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
   materials_.reserve(scene.bodies.size() + 2);  // dGeomSetData keeps pointers into it
