@@ -8,18 +8,12 @@
 
 #include "physplan/knowledge/rule_registry.hpp"
 #include "physplan/physics/scene.hpp"
+#include "physplan/testing_support/refusal.hpp"
 
 namespace physplan::knowledge {
 namespace {
 
-std::string refusal(const std::function<void()>& work) {
-  try {
-    work();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::expect_refusal_naming;
 
 std::vector<std::string> names_of(const RuleSet& set) {
   std::vector<std::string> names;
@@ -51,39 +45,35 @@ TEST(RuleRegistry, AnOwnRuleJoinsThePaperRules) {
   EXPECT_EQ(names_of(set).back(), "test-never");
   EXPECT_FALSE(set.is_state_valid(system.start(), {}));
   EXPECT_EQ(set.last_rejection().rule, "test-never");
-  EXPECT_NE(refusal([] {
-              register_rule({"test-never", "again",
-                             [](const AbstractKnowledge&) { return in_bounds_rule(); }});
-            }).find("a rule named 'test-never' is already registered"),
-            std::string::npos);
+  expect_refusal_naming("a rule named 'test-never' is already registered", [] {
+    register_rule(
+        {"test-never", "again", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
+  });
 }
 
 TEST(RuleRegistry, RefusalsNameTheFlagAndTheKnownRules) {
-  const std::string unknown = refusal([] { expand_rule_names({"paper", "nope"}, "--rules"); });
-  EXPECT_NE(unknown.find("--rules: unknown rule 'nope'; known: paper, axis-only, in-bounds, "
-                         "free-push"),
-            std::string::npos)
-      << unknown;
-  EXPECT_NE(refusal([] {
-              expand_rule_names({"paper", "in-bounds"}, "--rules");
-            }).find("--rules: rule 'in-bounds' is given twice ('paper' holds it)"),
-            std::string::npos);
-  EXPECT_NE(refusal([] { expand_rule_names({}, "--rules"); }).find("expected at least one rule"),
-            std::string::npos);
-  EXPECT_NE(
-      refusal([] {
-        register_rule({"paper", "", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
-      }).find("names the paper's rules as a group"),
-      std::string::npos);
+  expect_refusal_naming(
+      "--rules: unknown rule 'nope'; known: paper, axis-only, in-bounds, "
+      "free-push",
+      [] {
+        expand_rule_names({"paper", "nope"}, "--rules");
+      });
+  expect_refusal_naming("--rules: rule 'in-bounds' is given twice ('paper' holds it)", [] {
+    expand_rule_names({"paper", "in-bounds"}, "--rules");
+  });
+  expect_refusal_naming("--rules: expected at least one rule",
+                        [] { expand_rule_names({}, "--rules"); });
+  expect_refusal_naming("names the paper's rules as a group", [] {
+    register_rule({"paper", "", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
+  });
   // A factory whose rule has another name than its entry would count under the wrong name.
   register_rule({"test-misnamed", "", [](const AbstractKnowledge&) { return in_bounds_rule(); }});
   physics::PushSystem system(
       physics::load_scene(std::string(PHYSPLAN_SCENE_DIR) + "/paper_a.yaml"));
   const AbstractKnowledge k = derive_abstract_knowledge(system);
-  EXPECT_NE(refusal([&] { make_rule_set(k, {"test-misnamed"}); })
-                .find("its factory made a rule named 'in-bounds'; expected one named "
-                      "'test-misnamed'"),
-            std::string::npos);
+  expect_refusal_naming(
+      "its factory made a rule named 'in-bounds'; expected one named 'test-misnamed'",
+      [&] { make_rule_set(k, {"test-misnamed"}); });
 }
 
 }  // namespace
