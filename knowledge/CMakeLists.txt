@@ -5,5 +5,6 @@ physplan_add_module(knowledge SOURCES
   src/instantiated_knowledge.cpp
   src/rule_set.cpp
   src/rules.cpp
+  src/robustness.cpp
   PUBLIC_DEPS physplan_core physplan_physics
 )

@@ -19,6 +19,7 @@ physplan_add_module(physics SOURCES
   src/contacts.cpp
   src/world.cpp
   src/push_system.cpp
+  src/perturbation.cpp
   PUBLIC_DEPS physplan_core Eigen3::Eigen PkgConfig::ODE
   PRIVATE_DEPS fcl yaml-cpp
 )

@@ -35,7 +35,8 @@ fi
 
 python3 - "$work/single/results.jsonl" "$work/sharded/merged/results.jsonl" <<'PY'
 import json, sys
-TIMING = {"time", "propagate_seconds", "other_seconds", "wall_seconds", "best_cost_seconds"}
+TIMING = {"time", "propagate_seconds", "other_seconds", "wall_seconds", "best_cost_seconds",
+          "robustness_seconds"}
 def load(path):
     runs = {}
     for line in open(path):

@@ -3,7 +3,7 @@
 physplan_add_test(test_physics
   SOURCES test_scene.cpp test_scene_checks.cpp test_scene_ranges.cpp test_scene_generator.cpp
           test_free_path.cpp test_world.cpp test_push_system.cpp test_degenerate_step.cpp
-          test_sleep.cpp
+          test_sleep.cpp test_perturbation.cpp
   LIBS physplan::physics)
 target_compile_definitions(test_physics PRIVATE
   PHYSPLAN_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../bench/scenes")

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -80,6 +81,60 @@ std::string default_planners() {
   return names;
 }
 
+// "mass=0.1,friction=0.2,pose=1mm,angle=1deg,force=0": the keys given replace the defaults.
+// A length takes its unit (mm, cm, m), an angle deg or rad; the fractions are plain numbers.
+physics::Perturbation parse_perturbation(const std::string& text) {
+  constexpr const char* kFlag = "--perturb";
+  const std::string keys = "mass, friction, pose, angle or force";
+  physics::Perturbation p;
+  if (text.empty()) refuse(kFlag, text, "key=value pairs such as mass=0.1,pose=1mm");
+  std::set<std::string> seen;
+  std::stringstream in(text);
+  for (std::string pair; std::getline(in, pair, ',');) {
+    const std::size_t eq = pair.find('=');
+    const std::string key = pair.substr(0, eq);
+    if (eq == std::string::npos || key.empty())
+      refuse(kFlag, text, "key=value pairs (" + keys + "), got '" + pair + "'");
+    if (!seen.insert(key).second) refuse(kFlag, text, "each key once, got '" + key + "' twice");
+    const std::string value = pair.substr(eq + 1);
+    // The number at the front of `value` and what follows it.
+    double number = 0.0;
+    const char* end = value.data() + value.size();
+    const auto [stop, error] = std::from_chars(value.data(), end, number);
+    const std::string unit = error == std::errc() ? std::string(stop, end) : std::string();
+    const bool is_number = !value.empty() && error == std::errc() && std::isfinite(number);
+    const auto bad = [&](const std::string& expected) {
+      refuse(kFlag, text, "key '" + key + "' " + expected + ", got '" + value + "'");
+    };
+    const auto fraction = [&](double high) {
+      if (!is_number || !unit.empty() || number < 0.0 || number > high)
+        bad(fmt::format("to be a fraction in [0, {:g}] (0.1: +-10 %)", high));
+      return number;
+    };
+    if (key == "mass") {
+      p.mass = fraction(0.9);
+    } else if (key == "friction") {
+      p.friction = fraction(1.0);
+    } else if (key == "force") {
+      p.force = fraction(1.0);
+    } else if (key == "pose") {
+      const double metres = unit == "mm" ? 1e-3 : unit == "cm" ? 1e-2 : unit == "m" ? 1.0 : 0.0;
+      if (!is_number || metres == 0.0 || number < 0.0 || number * metres > 1.0)
+        bad("to be a length with its unit, mm, cm or m, at most 1 m (e.g. pose=1mm)");
+      p.pose_m = number * metres;
+    } else if (key == "angle") {
+      const double degrees = unit == "deg" ? 1.0 : unit == "rad" ? 180.0 / 3.14159265358979 : 0.0;
+      if (!is_number || degrees == 0.0 || number < 0.0 || number * degrees > 180.0)
+        bad("to be an angle with its unit, deg or rad, at most 180 deg (e.g. angle=1deg)");
+      p.angle_deg = number * degrees;
+    } else {
+      refuse(kFlag, text, "keys " + keys + ", got '" + key + "'");
+    }
+  }
+  if (text.back() == ',') refuse(kFlag, text, "key=value pairs, got an empty one at the end");
+  return p;
+}
+
 int default_workers() {
   return static_cast<int>(
       std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, kMaxWorkers));
@@ -119,7 +174,8 @@ Command parse_command_line(const std::vector<std::string>& args) {
   std::vector<std::string> scene_files;
   std::string runs = "10", time_limit = fmt::format("{:g}", kDefaultTimeLimit), seed = "1", workers,
               out = "results", shard = "1/1", memory_limit,
-              objective = std::string(kDefaultObjective);
+              objective = std::string(kDefaultObjective),
+              robustness = std::to_string(knowledge::RobustnessSettings{}.worlds), perturb;
   bool resume = false, no_rules = false;
   app.add_option("--scenes", scenes_text, "comma-separated scene names or files")
       ->capture_default_str();
@@ -146,6 +202,13 @@ Command parse_command_line(const std::vector<std::string>& args) {
                  "the cost of every run's best cost over time, which optimising planners (sst) "
                  "minimise: duration, path_length, action, smoothness or work")
       ->capture_default_str();
+  app.add_option("--robustness", robustness,
+                 "replay every successful run's controls in K perturbed worlds (0: off)")
+      ->capture_default_str();
+  app.add_option("--perturb", perturb,
+                 "how the worlds differ, e.g. mass=0.1,friction=0.2,pose=1mm,angle=1deg,force=0 "
+                 "(uniform +-10 % mass, +-20 % friction, start within 1 mm and 1 deg, no force "
+                 "error: the defaults; keys not given keep theirs)");
 
   CLI::App* merge = app.add_subcommand("merge", "join the results of several shards and report");
   MergeCommand merge_command;
@@ -192,6 +255,9 @@ Command parse_command_line(const std::vector<std::string>& args) {
           ? default_memory_limit_mb(config.workers)
           : whole_number<std::int64_t>("--memory-limit", memory_limit, 0, std::int64_t{1} << 40);
   config.objective = objective;
+  config.robustness.worlds =
+      whole_number<int>("--robustness", robustness, 0, knowledge::kMaxWorlds);
+  if (app.count("--perturb") > 0) config.robustness.perturbation = parse_perturbation(perturb);
   config.version = PHYSPLAN_VERSION;
   validate(config);
   return command;

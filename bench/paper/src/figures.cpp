@@ -171,6 +171,27 @@ void metric_figure(const std::string& file, const BenchmarkSummary& s,
   draw_bars(file, BarFigure{title, y, std::nullopt, "", {}, false}, groups, s.planners, bars);
 }
 
+// The robust success per group and planner: the mean over the checked runs with its interval,
+// on a fixed 0..100 % axis (a fraction's t interval cut at both ends).
+void robustness_figure(const std::string& file, const BenchmarkSummary& s,
+                       const std::vector<std::string>& groups) {
+  Bars bars = bars_of(s, groups, Metric::kRobustness);
+  for (auto& [key, bar] : bars) {
+    bar.ci = {std::max(bar.ci.low, 0.0), std::min(bar.ci.high, 100.0)};
+    const CellSummary* c = s.find(key.first, key.second);
+    if (c != nullptr && c->successes > 0 && c->stats.at(Metric::kRobustness).n == 0)
+      bar.note = "not checked";
+  }
+  const BarFigure f{"Robust success: share of perturbed worlds a plan still solves",
+                    Axis::linear(0.0, 100.0, "robust success [%], mean over successful runs", 0.0,
+                                 100.0),
+                    std::nullopt,
+                    "",
+                    {"each bar: the runs'", "mean share"},
+                    true};
+  draw_bars(file, f, groups, s.planners, bars);
+}
+
 }  // namespace
 
 const std::vector<FigureInfo>& figure_infos() {
@@ -189,6 +210,10 @@ const std::vector<FigureInfo>& figure_infos() {
       {"action", "Mean action over successful runs, 95 % CIs: the paper's Fig. 6."},
       {"power", "Mean power over successful runs, 95 % CIs: the paper's Fig. 7."},
       {"smoothness", "Mean smoothness over successful runs, 95 % CIs: the paper's Fig. 8."},
+      {"robustness",
+       "Robust success: the mean share of perturbed worlds (masses, friction, start poses; "
+       "config.json) in which a successful run's controls, replayed open-loop, still reach the "
+       "goal with every rule respected, 95 % CIs."},
       {"scaling",
        "Median time over all runs against the number of movable bodies, log-log, 95 % bands "
        "(only for scenes that differ in it: scaling.hpp)."},
@@ -217,6 +242,7 @@ std::vector<std::string> write_figures(const BenchmarkSummary& s,
                 "Power (mean over successful runs)", length_unit);
   metric_figure(files.emplace_back(path("smoothness")), s, groups, Metric::kSmoothness,
                 "Smoothness (mean over successful runs)", length_unit);
+  robustness_figure(files.emplace_back(path("robustness")), s, groups);
   return files;
 }
 

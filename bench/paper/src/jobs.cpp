@@ -138,6 +138,11 @@ void validate(const Config& c) {
         "--memory-limit " + std::to_string(c.memory_limit_mb) +
             ": this build uses AddressSanitizer, whose shadow memory needs the address space; "
             "expected 0 (no limit)");
+  try {
+    c.robustness.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--robustness / --perturb: ") + e.what());
+  }
   check(std::isfinite(c.kill_margin) && c.kill_margin >= 0.0,
         "kill_margin: expected a non-negative number of seconds");
 }

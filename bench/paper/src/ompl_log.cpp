@@ -86,6 +86,9 @@ std::vector<RunProperty> run_properties(const std::vector<RunRecord>& records) {
       {"smoothness REAL", [](const RunRecord& r) { return ompl_real(r.smoothness); }},
       {"path length REAL", [](const RunRecord& r) { return ompl_real(r.path_length); }},
       {"steps checked INTEGER", [](const RunRecord& r) { return std::to_string(r.steps_checked); }},
+      {"robust success REAL", [](const RunRecord& r) { return ompl_real(r.robust_success); }},
+      {"robust worlds INTEGER", [](const RunRecord& r) { return std::to_string(r.robust_worlds); }},
+      {"robustness time REAL", [](const RunRecord& r) { return ompl_real(r.robustness_seconds); }},
       {"run index INTEGER", [](const RunRecord& r) { return std::to_string(r.run); }},
       {"run seed VARCHAR(24)", [](const RunRecord& r) { return std::to_string(r.seed); }},
       {"wall time REAL", [](const RunRecord& r) { return ompl_real(r.wall_seconds); }},
@@ -173,6 +176,8 @@ void write_ompl_log(const Config& config, const std::string& scene,
   property("rules BOOLEAN", ompl_bool(config.rules));
   property("base_seed VARCHAR(24)", std::to_string(config.seed));
   property("cost_objective VARCHAR(32)", config.objective);
+  property("robustness_worlds INTEGER", std::to_string(config.robustness.worlds));
+  property("robustness_model VARCHAR(256)", config.robustness.perturbation.describe());
   property("physplan_version VARCHAR(128)", config.version);
   if (!scene_file.empty()) property("scene_file VARCHAR(512)", scene_file);
   if (loaded) {
@@ -199,7 +204,9 @@ void write_ompl_log(const Config& config, const std::string& scene,
       "solution = the replay reaches the goal with every rule respected. solution length = the "
       "trajectory's duration [s]. time = planning time [s]. MB per run: the address-space "
       "limit of each worker process, which plans run after run (0: none). failure: why a run's "
-      "process ended without a result. The seconds "
+      "process ended without a result. robust success = the share of the robustness_worlds "
+      "perturbed worlds (robustness_model) in which a solved run's controls, replayed open-loop, "
+      "reach the goal with every rule respected (empty: not checked). The seconds "
       "spent to collect the data sum every run's wall time (runs ran in parallel).\n";
   out += "|>>>\n";
   if (const std::string cpu = cpu_info(); !cpu.empty()) out += "<<<|\n" + cpu + "|>>>\n";

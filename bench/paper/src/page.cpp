@@ -2,6 +2,7 @@
 // The report's page: see page.hpp. Sections: pieces of HTML, the sections of the page, the page.
 #include "physplan/bench/page.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -87,6 +88,32 @@ std::string links(const BenchmarkSummary& s, const std::string& out_dir) {
   return out;
 }
 
+// The robust success of the successful runs (summary.md says how it is measured) and its tests.
+std::string robustness(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
+                       const std::string& scene) {
+  std::string out = "<h3>Robustness in perturbed worlds</h3>\n";
+  const bool checked = std::any_of(records.begin(), records.end(), [&](const RunRecord& r) {
+    return r.scene == scene && r.robust_success.has_value();
+  });
+  if (!checked) return out + "<p>No run was checked (<code>--robustness 0</code>, or none succeeded).</p>\n";
+  out += "<p class=\"note\">The share of perturbed worlds (config.json's robustness model) in "
+         "which a successful run's controls, replayed open-loop, reach the goal with every rule "
+         "respected.</p>\n" + html(robustness_table(s, scene));
+  const PairwiseTests t = robustness_tests(s, records, scene);
+  if (t.table.rows.empty()) return out;
+  out += "<p class=\"note\">" +
+         esc(fmt::format("Mann-Whitney U, two-sided; * p < 0.05, ** below Bonferroni's 0.05 / {} "
+                         "= {}.",
+                         t.tests, p_value(t.threshold))) +
+         "</p>\n" + html(t.table);
+  if (t.readings.empty())
+    out += "<p>" +
+           esc(fmt::format("No pair of planners differs at p < 0.05 on {} in robust success.",
+                           scene)) +
+           "</p>\n";
+  return out + list(t.readings);
+}
+
 std::string tables(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
                    const std::string& scene, const std::string& length_unit, bool tests) {
   std::string out = "<h3>Outcome</h3>\n" + html(outcome_table(s, scene));
@@ -101,7 +128,7 @@ std::string tables(const BenchmarkSummary& s, const std::vector<RunRecord>& reco
   if (t.readings.empty())
     out += "<p>" + esc(fmt::format("No pair of planners differs at p < 0.05 on {}.", scene)) +
            "</p>\n";
-  return out + list(t.readings);
+  return out + list(t.readings) + robustness(s, records, scene);
 }
 
 std::string scene_section(std::size_t index, const SceneInfo* info, const BenchmarkSummary& s,

@@ -15,6 +15,24 @@ namespace physplan::bench {
 
 using nlohmann::json;
 
+namespace {
+
+// The robustness check's model, as config.json holds it: the numbers and what they mean.
+json robustness_json(const knowledge::RobustnessSettings& r) {
+  const physics::Perturbation& p = r.perturbation;
+  return {{"worlds", r.worlds},
+          {"mass", p.mass},
+          {"friction", p.friction},
+          {"pose_m", p.pose_m},
+          {"angle_deg", p.angle_deg},
+          {"force", p.force},
+          {"model", p.describe() +
+                        "; every draw uniform, world k seeded from the run's seed and k "
+                        "(physics/perturbation.hpp)"}};
+}
+
+}  // namespace
+
 json to_json(const Config& c) {
   json scenes = json::array();
   for (const SceneRef& s : c.scenes)
@@ -30,6 +48,7 @@ json to_json(const Config& c) {
           {"workers", c.workers},
           {"shard", {c.shard_index, c.shard_count}},
           {"memory_limit_mb", c.memory_limit_mb},
+          {"robustness", robustness_json(c.robustness)},
           {"out_dir", c.out_dir},
           {"version", c.version}};
 }
@@ -123,6 +142,24 @@ Config config_from_json(const json& j, const std::string& file) {
   c.memory_limit_mb = read.integer(j, "memory_limit_mb", 0, std::int64_t{1} << 40);
   c.out_dir = read.text(j, "out_dir");
   c.version = read.text(j, "version");
+  if (!j.contains("robustness")) {  // written before the check existed: its runs had none
+    c.robustness.worlds = 0;
+    return c;
+  }
+  const json& r = read.at(j, "robustness");
+  c.robustness.worlds =
+      static_cast<int>(read.integer(r, "worlds", 0, knowledge::kMaxWorlds));
+  physics::Perturbation& p = c.robustness.perturbation;
+  p.mass = read.number(r, "mass");
+  p.friction = read.number(r, "friction");
+  p.pose_m = read.number(r, "pose_m");
+  p.angle_deg = read.number(r, "angle_deg");
+  p.force = read.number(r, "force");
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(file + ": field 'robustness': " + e.what());
+  }
   return c;
 }
 
@@ -170,6 +207,8 @@ json to_json(const RunRecord& r) {
             {"steps_checked", r.steps_checked},
             {"controls", r.controls},
             {"steps", r.steps},
+            {"robust_worlds", r.robust_worlds},
+            {"robustness_seconds", r.robustness_seconds},
             {"wall_seconds", r.wall_seconds}};
   if (!r.finished()) {  // only then: a finished run's record reads as it always did
     j["failure"] = r.failure;
@@ -180,6 +219,7 @@ json to_json(const RunRecord& r) {
   put_optional(j, "smoothness", r.smoothness);
   put_optional(j, "duration", r.duration);
   put_optional(j, "path_length", r.path_length);
+  put_optional(j, "robust_success", r.robust_success);
   // The series as three arrays, so that its times stand apart as a timing field.
   json costs = json::array(), iterations = json::array(), seconds = json::array();
   for (const RunRecord::CostSample& s : r.best_cost) {
@@ -228,6 +268,9 @@ RunRecord record_from_json(const json& j) {
   r.smoothness = get_optional(j, "smoothness");
   r.duration = get_optional(j, "duration");
   r.path_length = get_optional(j, "path_length");
+  r.robust_success = get_optional(j, "robust_success");  // absent in records before the check
+  r.robust_worlds = j.value("robust_worlds", 0);
+  r.robustness_seconds = j.value("robustness_seconds", 0.0);
   const auto costs = j.at("best_cost").get<std::vector<double>>();
   const auto iterations = j.at("best_cost_iterations").get<std::vector<std::int64_t>>();
   const auto seconds = j.at("best_cost_seconds").get<std::vector<double>>();

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // One run (runner.hpp's run_one): the scene's push world with the paper's rules, the planner
 // made by name and run to its limit, its path executed once from the start and checked, its
-// metrics and run 0's picture from that execution; and what every run of a scene shares
-// (prepare_scenes).
+// metrics and run 0's picture from that execution, a successful path's robustness (replayed in
+// perturbed worlds); and what every run of a scene shares (prepare_scenes).
 #include <chrono>
 #include <optional>
 #include <string>
@@ -13,6 +13,7 @@
 #include "physplan/bench/resimulation.hpp"
 #include "physplan/bench/runner.hpp"
 #include "physplan/cost.hpp"
+#include "physplan/knowledge/robustness.hpp"
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/metrics/metrics.hpp"
 #include "physplan/planners/registry.hpp"
@@ -74,6 +75,12 @@ std::vector<PreparedScene> prepare_scenes(const Config& config) {
   std::vector<PreparedScene> scenes;
   for (const SceneRef& s : config.scenes) {
     physics::Scene scene = physics::load_scene(s.file);
+    const double pose_m = config.robustness.perturbation.pose_m;
+    if (config.robustness.worlds > 0 && pose_m > 0.0 &&
+        physics::metres_per_length_unit(scene.length_unit) == 0.0)
+      throw std::invalid_argument(
+          "--perturb pose: scene '" + s.name + "' (" + s.file + ") has length_unit '" +
+          scene.length_unit + "': expected mm, cm or m to jitter its start poses (or pose=0m)");
     SharedEstimates shared = shared_estimates(config, scene);
     scenes.push_back({std::move(scene), shared});
   }
@@ -158,6 +165,17 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   }
   r.success = result.status == Status::kExact && r.replay_reaches_goal && r.rules_respected;
   if (r.success) r.best_cost = best_cost_over_time(result, *replayed_cost);
+
+  // Robustness: a successful run's controls replayed open-loop in perturbed worlds, each
+  // seeded from the run's seed (knowledge/robustness.hpp).
+  if (r.success && config.robustness.worlds > 0) {
+    const auto t_robust = Clock::now();
+    const knowledge::Robustness robust =
+        knowledge::check_robustness(scene, r.controls, r.steps, config.robustness, job.seed);
+    r.robust_success = robust.fraction();
+    r.robust_worlds = robust.worlds();
+    r.robustness_seconds = std::chrono::duration<double>(Clock::now() - t_robust).count();
+  }
 
   if (!picture_file.empty()) try {
       const PictureStyle style{planner_label(job.planner) + " on " + r.scene + ", run 0",

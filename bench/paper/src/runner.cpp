@@ -186,6 +186,10 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
   if (saved.time_limit != now.time_limit) differs("another --time-limit");
   if (saved.seed != now.seed) differs("another --seed");
   if (saved.rules != now.rules) differs("another --no-rules setting");
+  const auto robustness = [](const Config& c) { return to_json(c).at("robustness"); };
+  if (robustness(saved) != robustness(now))
+    differs("another --robustness or --perturb (" + robustness(saved).dump() + " then, " +
+            robustness(now).dump() + " now)");
   if (resume && (saved.shard_index != now.shard_index || saved.shard_count != now.shard_count))
     differs("another --shard (" + std::to_string(saved.shard_index) + "/" +
             std::to_string(saved.shard_count) + ")");

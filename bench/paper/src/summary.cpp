@@ -23,7 +23,14 @@ const std::vector<MetricInfo>& metric_infos() {
   return kInfos;
 }
 
+const MetricInfo& robustness_info() {
+  static const MetricInfo kInfo{Metric::kRobustness, "robustness", "robust success", "%",
+                                "is less robust than"};
+  return kInfo;
+}
+
 const MetricInfo& metric_info(Metric metric) {
+  if (metric == Metric::kRobustness) return robustness_info();
   for (const MetricInfo& info : metric_infos())
     if (info.metric == metric) return info;
   throw std::logic_error("metric_info: unknown metric");
@@ -39,6 +46,9 @@ std::optional<double> metric_value(const RunRecord& run, Metric metric, double t
     case Metric::kSmoothness: return run.smoothness;
     case Metric::kDuration: return run.duration;
     case Metric::kPathLength: return run.path_length;
+    case Metric::kRobustness:
+      if (!run.robust_success) return std::nullopt;
+      return 100.0 * *run.robust_success;
   }
   return std::nullopt;
 }
@@ -104,6 +114,8 @@ CellSummary summarize_cell(const std::string& scene, const std::string& planner,
   c.success = metrics::success_rate(c.successes, c.runs);
   for (const MetricInfo& info : metric_infos())
     c.stats[info.metric] = metrics::describe(values_of(runs, info.metric, time_limit));
+  c.stats[Metric::kRobustness] =
+      metrics::describe(values_of(runs, Metric::kRobustness, time_limit));
   if (planning > 0.0) c.outside_propagation = outside / planning;
   return c;
 }

@@ -55,6 +55,32 @@ std::string cost_section(const Config& config, const BenchmarkSummary& s,
   return out;
 }
 
+// The robust success of the successful runs, and its pairwise tests.
+std::string robustness_section(const Config& config, const BenchmarkSummary& s,
+                               const std::vector<RunRecord>& records, const std::string& scene) {
+  if (config.robustness.worlds == 0)
+    return "Not checked (`--robustness 0`).\n";
+  std::string out = fmt::format(
+      "Each successful run's controls replayed open-loop in {} perturbed worlds ({}; world k "
+      "seeded from the run's seed and k): its robust success is the share of those worlds in "
+      "which the replay reaches the goal with every rule respected.\n\n",
+      config.robustness.worlds, config.robustness.perturbation.describe());
+  out += markdown(robustness_table(s, scene));
+  const PairwiseTests tests = robustness_tests(s, records, scene);
+  if (tests.table.rows.empty()) return out;
+  out += fmt::format(
+      "\nTwo-sided p-values of the Mann-Whitney U test on the runs' robust success (— where a "
+      "planner has no checked run). `*` p < 0.05; `**` below the Bonferroni threshold 0.05 / {} "
+      "= {}.\n\n",
+      tests.tests, p_value(tests.threshold));
+  out += markdown(tests.table) + "\n";
+  if (tests.readings.empty())
+    out += fmt::format("No pair of planners differs at p < 0.05 on {} in robust success.\n",
+                       scene);
+  for (const std::string& r : tests.readings) out += "- " + r + "\n";
+  return out;
+}
+
 // The runs whose process died or was killed, each with its reason and last lines of stderr.
 std::string unfinished_section(const std::vector<RunRecord>& records) {
   constexpr std::size_t kListed = 20;  // in full; the rest counted (runs.csv has them all)
@@ -126,6 +152,9 @@ std::string summary_markdown(const Config& config, const BenchmarkSummary& s,
     if (tests) out += "\n### Pairwise tests\n\n" + tests_section(s, records, scene, length_unit);
     if (tests)
       out += "\n### Best cost over time\n\n" + cost_section(config, s, records, scene, length_unit);
+    if (tests)
+      out += "\n### Robustness in perturbed worlds\n\n" +
+             robustness_section(config, s, records, scene);
   };
   for (const std::string& scene : s.scenes) section(scene, scene, true);
   section(kOverall, "Overall (every scene's runs pooled; pairwise tests are per scene)", false);

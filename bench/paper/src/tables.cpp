@@ -2,6 +2,7 @@
 // The report's tables: see tables.hpp.
 #include "physplan/bench/tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -232,6 +233,42 @@ PairwiseTests cost_tests(const BenchmarkSummary& s, const std::vector<RunRecord>
   columns.reserve(times.size());
   for (double t : times) columns.push_back("at " + num(t) + " s");
   return tabulate(pairs, columns);
+}
+
+Table robustness_table(const BenchmarkSummary& s, const std::string& scene) {
+  Table t{{"planner", "successful runs checked", "robust success [%]: mean", "95 % CI", "median",
+           "95 % CI"},
+          {},
+          "lrrlrl"};
+  const auto cut = [](metrics::Interval i) {  // a fraction's t interval may pass 0 or 100 %
+    return metrics::Interval{std::max(i.low, 0.0), std::min(i.high, 100.0)};
+  };
+  for (const std::string& planner : s.planners) {
+    const CellSummary* c = s.find(scene, planner);
+    if (c == nullptr) continue;
+    const metrics::Statistics& st = c->stats.at(Metric::kRobustness);
+    t.rows.push_back({planner_label(planner), fmt::format("{}/{}", st.n, c->successes),
+                      st.n > 0 ? num(st.mean) : kDash, st.n >= 2 ? interval(cut(st.mean_ci)) : kDash,
+                      st.n > 0 ? num(st.median) : kDash,
+                      st.n >= 2 ? interval(st.median_ci) : kDash});
+  }
+  return t;
+}
+
+PairwiseTests robustness_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
+                               const std::string& scene) {
+  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
+  for (std::size_t i = 0; i < s.planners.size(); ++i)
+    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
+      const CellSummary* a = s.find(scene, s.planners[i]);
+      const CellSummary* b = s.find(scene, s.planners[j]);
+      if (a == nullptr || b == nullptr) continue;
+      pairs.emplace_back(
+          planner_label(a->planner) + " vs " + planner_label(b->planner),
+          std::vector<PairTest>{
+              metric_test(*a, *b, robustness_info(), records, scene, s.time_limit, "L")});
+    }
+  return tabulate(pairs, {robustness_info().title});
 }
 
 PairwiseTests pairwise_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,

@@ -7,11 +7,14 @@
 ///   physplan-bench [--scenes paper_a,paper_b,paper_c | FILE.yaml ...] [--planners rrt,est,...]
 ///                  [--runs N] [--time-limit SECONDS] [--seed S] [--workers N] [--out DIR]
 ///                  [--resume] [--shard K/N] [--no-rules] [--memory-limit MB]
+///                  [--objective NAME] [--robustness K] [--perturb mass=0.1,pose=1mm,...]
 ///   physplan-bench merge DIR... --out DIR [--force]
 ///   ```
 ///
 /// Numbers are read strictly: a whole number is digits only and in range ("--seed -1" and
-/// "--runs 3x" are refused), "--shard" is exactly K/N, "--time-limit" a finite number.
+/// "--runs 3x" are refused), "--shard" is exactly K/N, "--time-limit" a finite number, and
+/// "--perturb" key=value pairs of mass, friction, force (fractions), pose (a length with mm, cm
+/// or m) and angle (deg or rad), each refusal naming the key and what it expects.
 #pragma once
 
 #include <string>

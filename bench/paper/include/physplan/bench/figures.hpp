@@ -13,6 +13,8 @@
 ///   figure_cost_over_time.svg    per scene, the median best cost (the --objective) over the runs
 ///                                against time with its 95 % CI as a band; log time axis
 ///   figure_{success,action,power,smoothness}.svg  the paper's Figs. 5-8: bars with 95 % CIs
+///   figure_robustness.svg        the mean robust success of successful runs (the share of
+///                                perturbed worlds their plans still solve), 95 % CIs, 0..100 %
 ///   figure_scaling.svg           median time against the number of movable bodies: written by
 ///                                the report with scaling.hpp, only for scenes that differ in it
 ///   ```

@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "physplan/knowledge/robustness.hpp"
+
 namespace physplan::bench {
 
 /// The objective when --objective is not given (physplan/cost.hpp's names).
@@ -50,6 +52,9 @@ struct Config {
   /// plans (0: none), and how far past its time limit a run may go before the runner kills it.
   std::int64_t memory_limit_mb = 0;
   double kill_margin = 10.0;  ///< seconds; killed after 2 x time_limit + kill_margin
+  /// --robustness K and --perturb: every successful run's controls replayed in K perturbed
+  /// worlds (knowledge/robustness.hpp); K = 0 turns it off.
+  knowledge::RobustnessSettings robustness;
 };
 
 /// The most runs per scene and planner (--runs), and the most parallel runs (--workers).
@@ -115,7 +120,13 @@ struct RunRecord {
   // The solution, so that pictures and animations can re-simulate it.
   std::vector<double> controls;  ///< segments * 2 (fx, fy)
   std::vector<int> steps;        ///< segments
-  double wall_seconds = 0.0;     ///< the whole run: planning, replay, metrics
+  /// Robustness (a successful run, with Config::robustness.worlds > 0): the share of the
+  /// perturbed worlds in which its controls, replayed open-loop, reach the goal with every rule
+  /// respected; empty otherwise.
+  std::optional<double> robust_success;
+  int robust_worlds = 0;            ///< the perturbed worlds it was replayed in (0: none)
+  double robustness_seconds = 0.0;  ///< the time those replays took (part of wall_seconds)
+  double wall_seconds = 0.0;        ///< the whole run: planning, replay, metrics, robustness
   /// Only for a run that did not finish (status kCrashed or kKilled): why ("SIGABRT (Aborted)",
   /// "out of memory: ..."), and the last lines its process wrote to stderr.
   ///@{
@@ -140,8 +151,9 @@ RunRecord record_from_json(const nlohmann::json& j);
 /// The fields of a record that time the run: they differ from machine to machine and from one
 /// run to the next. Every other field is the same for the same seed, however the runs are split
 /// across processes, shards and resumed sessions.
-inline const std::vector<std::string> kTimingFields{"time", "propagate_seconds", "other_seconds",
-                                                    "wall_seconds", "best_cost_seconds"};
+inline const std::vector<std::string> kTimingFields{"time",         "propagate_seconds",
+                                                    "other_seconds", "wall_seconds",
+                                                    "best_cost_seconds", "robustness_seconds"};
 /// The record as JSON without its timing fields.
 nlohmann::json without_timing(const RunRecord& r);
 /// Two records that agree on every non-timing field.

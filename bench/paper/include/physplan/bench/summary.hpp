@@ -21,8 +21,18 @@
 
 namespace physplan::bench {
 
-/// The metrics of the tables; time_all counts a failed run at the time limit.
-enum class Metric { kTimeAll, kTime, kAction, kPower, kSmoothness, kDuration, kPathLength };
+/// The metrics of the tables; time_all counts a failed run at the time limit. kRobustness, the
+/// robust success fraction in percent, has a section of its own (robustness_info()).
+enum class Metric {
+  kTimeAll,
+  kTime,
+  kAction,
+  kPower,
+  kSmoothness,
+  kDuration,
+  kPathLength,
+  kRobustness
+};
 
 /// How a metric is named, titled and compared in the report.
 struct MetricInfo {
@@ -34,7 +44,10 @@ struct MetricInfo {
 };
 /// Every metric of the tables, in table order. Lower is better for each.
 const std::vector<MetricInfo>& metric_infos();
-/// The MetricInfo of one metric.
+/// The robust success fraction [%] of successful runs (RunRecord::robust_success): higher is
+/// better, so its comparison reads "is less robust than".
+const MetricInfo& robustness_info();
+/// The MetricInfo of one metric (robustness_info() for kRobustness).
 const MetricInfo& metric_info(Metric metric);
 /// The metric's value in a run (time_all is capped at `time_limit`); empty when not recorded.
 std::optional<double> metric_value(const RunRecord& run, Metric metric, double time_limit);

@@ -8,7 +8,9 @@
 ///   rules        per planner, one line: the steps each rule rejected, physics' own stops;
 ///   pairwise     per pair of planners: Fisher's exact test on success, Mann-Whitney U on every
 ///                metric, Bonferroni over the scene's tests, a one-line reading of each p < 0.05;
-///   cost         the best cost at fixed times per planner (median, CI), with its pairwise tests.
+///   cost         the best cost at fixed times per planner (median, CI), with its pairwise tests;
+///   robustness   per planner the robust success of its successful runs (mean, median, CIs),
+///                with the Mann-Whitney U test per pair.
 ///   ```
 #pragma once
 
@@ -54,6 +56,14 @@ Table cost_table(const BenchmarkSummary& summary, const std::vector<RunRecord>& 
 /// time (infinite where a run has none yet); Bonferroni over this table's tests.
 PairwiseTests cost_tests(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
                          const std::string& scene, const std::string& length_unit);
+/// Per planner on `scene`: its successful runs checked in perturbed worlds, and their robust
+/// success [%] (mean with its Student's t interval cut to [0, 100], median with its interval).
+Table robustness_table(const BenchmarkSummary& summary, const std::string& scene);
+/// Per pair of planners, the Mann-Whitney U test on their runs' robust success; Bonferroni over
+/// this table's tests.
+PairwiseTests robustness_tests(const BenchmarkSummary& summary,
+                               const std::vector<RunRecord>& records, const std::string& scene);
+
 /// A cost as the tables write it: num(), "∞" for none yet.
 std::string cost_text(double cost);
 
