@@ -56,6 +56,12 @@ Table cost_table(const BenchmarkSummary& summary, const std::vector<RunRecord>& 
 /// time (infinite where a run has none yet); Bonferroni over this table's tests.
 PairwiseTests cost_tests(const BenchmarkSummary& summary, const std::vector<RunRecord>& records,
                          const std::string& scene, const std::string& length_unit);
+/// What cost_table() shows, and what cost_tests()' marks mean, for captions (`code` spans marked
+/// as in Markdown); `objective` is Config::objective.
+///@{
+std::string cost_caption(const std::string& objective);
+std::string cost_tests_caption(const PairwiseTests& tests, const std::string& objective);
+///@}
 /// Per planner on `scene`: its successful runs checked in perturbed worlds, and their robust
 /// success [%] (mean with its Student's t interval cut to [0, 100], median with its interval).
 Table robustness_table(const BenchmarkSummary& summary, const std::string& scene);
