@@ -336,3 +336,15 @@ if(TARGET physplan_metrics)
                [[wrote 15_sst\.svg]])
 endif()
 # -- end 15_sst --
+# -- 16_robustness (a plan in slightly different worlds) --
+if(TARGET physplan_knowledge)
+  physplan_add_tutorial(16_robustness LIBS physplan::knowledge physplan::planners
+    CHECKPOINT [[^rrt on paper_c, seed 2: exact, [0-9]+ segments, replay verified: yes$]]
+               [[^perturbation 0: 5 of 5 worlds succeed, each ends where the plan's replay ends: yes$]]
+               [[^mass \+-10 % +[0-9]+ of 20 worlds succeed]]
+               [[^the default model +[0-9]+ of 20 worlds succeed]]
+               [[wrote 16_robustness\.svg \(8 perturbed worlds, [0-8] solved\)]])
+  target_compile_definitions(tutorial_16_robustness PRIVATE
+    PHYSPLAN_SCENE_DIR="${PROJECT_SOURCE_DIR}/bench/scenes")
+endif()
+# -- end 16_robustness --

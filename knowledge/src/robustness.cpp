@@ -3,6 +3,7 @@
 #include "physplan/knowledge/robustness.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "physplan/knowledge/abstract_knowledge.hpp"
 #include "physplan/knowledge/rule_set.hpp"
@@ -27,7 +28,7 @@ std::uint64_t world_seed(std::uint64_t seed, int k) {
 }
 
 WorldReplay replay_in_world(const physics::Scene& scene, std::span<const Real> controls,
-                            std::span<const int> steps, double force_scale) {
+                            std::span<const int> steps, double force_scale, Execution* executed) {
   physics::PushSystem system(scene);
   const AbstractKnowledge knowledge = derive_abstract_knowledge(system);
   RuleSet rules = RuleSet::paper_rules(knowledge);
@@ -37,13 +38,14 @@ WorldReplay replay_in_world(const physics::Scene& scene, std::span<const Real> c
   std::vector<Real> applied(controls.begin(), controls.end());
   if (force_scale != 1.0)
     for (Real& f : applied) f *= force_scale;
-  const Execution executed = execute(problem, system.start(), applied, steps);
+  // A replay fails at its first invalid step: the rest of the plan need not run.
+  Execution e = execute(problem, system.start(), applied, steps, AfterInvalid::kStop);
 
   WorldReplay out;
   out.force_scale = force_scale;
-  out.final_state.assign(executed.final_state().begin(), executed.final_state().end());
-  out.reaches_goal = problem.goal->is_satisfied(executed.final_state());
-  out.rules_respected = executed.all_steps_valid();
+  out.final_state.assign(e.final_state().begin(), e.final_state().end());
+  out.reaches_goal = problem.goal->is_satisfied(e.final_state());
+  out.rules_respected = e.all_steps_valid();
   if (!out.rules_respected) {  // the rule that rejected a step, or physics' check that did
     for (const RuleCount& c : rules.counts())
       if (c.rejected > 0 && out.broken_rule.empty()) out.broken_rule = c.name;
@@ -53,6 +55,7 @@ WorldReplay replay_in_world(const physics::Scene& scene, std::span<const Real> c
       if (stops[static_cast<std::size_t>(reason)] > 0)
         out.broken_rule = physics::to_string(static_cast<physics::StopReason>(reason));
   }
+  if (executed != nullptr) *executed = std::move(e);
   return out;
 }
 

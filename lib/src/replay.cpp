@@ -9,7 +9,7 @@
 namespace physplan {
 
 Execution execute(const Problem& problem, StateView start, std::span<const Real> controls,
-                  std::span<const int> steps) {
+                  std::span<const int> steps, AfterInvalid after) {
   const int dim = problem.state_space->dimension();
   const auto control_dim = static_cast<std::size_t>(problem.control_space->dimension());
   check(static_cast<int>(start.size()) == dim,
@@ -30,8 +30,10 @@ Execution execute(const Problem& problem, StateView start, std::span<const Real>
     e.states.insert(e.states.end(), taken.begin(),
                     taken.begin() + static_cast<std::ptrdiff_t>(valid) * dim);
     e.segment_end.push_back(e.steps());
-    if (valid < steps[i] && e.first_invalid_segment < 0)
+    if (valid < steps[i] && e.first_invalid_segment < 0) {
       e.first_invalid_segment = static_cast<int>(i);
+      if (after == AfterInvalid::kStop) break;
+    }
     std::swap(from, to);
   }
   return e;

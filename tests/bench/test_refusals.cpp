@@ -133,6 +133,46 @@ TEST(CommandLine, HelpIsTextNotAnError) {
   EXPECT_TRUE(contains(refusal({"--no-such-flag"}), "--no-such-flag"));
 }
 
+TEST(CommandLine, ReadsRobustnessAndPerturbKeyByKey) {
+  const Config defaults = parsed({});
+  EXPECT_EQ(defaults.robustness.worlds, 20);
+  EXPECT_EQ(defaults.robustness.perturbation.mass, 0.1);
+  EXPECT_EQ(defaults.robustness.perturbation.force, 0.0);
+  EXPECT_EQ(parsed({"--robustness", "0"}).robustness.worlds, 0);
+  const Config c =
+      parsed({"--robustness", "5", "--perturb", "mass=0.2,pose=2mm,angle=0.5deg,force=0.1"});
+  EXPECT_EQ(c.robustness.worlds, 5);
+  const physics::Perturbation& p = c.robustness.perturbation;
+  EXPECT_EQ(p.mass, 0.2);
+  EXPECT_EQ(p.friction, 0.2);  // not given: the default
+  EXPECT_DOUBLE_EQ(p.pose_m, 0.002);
+  EXPECT_EQ(p.angle_deg, 0.5);
+  EXPECT_EQ(p.force, 0.1);
+  EXPECT_DOUBLE_EQ(parsed({"--perturb", "pose=0.1cm"}).robustness.perturbation.pose_m, 0.001);
+}
+
+TEST(CommandLine, RefusesABadPerturbationNamingTheKeyAndWhatItExpects) {
+  EXPECT_TRUE(contains(refusal({"--robustness", "-1"}),
+                       "--robustness '-1': expected a whole number in [0, 10000]"));
+  EXPECT_TRUE(contains(refusal({"--robustness", "20000"}), "--robustness '20000'"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "mass=x"}),
+                       "--perturb 'mass=x': expected key 'mass' to be a fraction in [0, 0.9]"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "mass=0.95"}), "key 'mass' to be a fraction"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "friction=-0.1"}), "key 'friction'"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "force=10%"}), "key 'force' to be a fraction"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "pose=1"}),
+                       "key 'pose' to be a length with its unit, mm, cm or m"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "pose=2m"}), "at most 1 m"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "angle=1"}),
+                       "key 'angle' to be an angle with its unit, deg or rad"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "weight=0.1"}),
+                       "expected keys mass, friction, pose, angle or force, got 'weight'"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "mass"}), "expected key=value pairs"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "mass=0.1,mass=0.2"}), "'mass' twice"));
+  EXPECT_TRUE(contains(refusal({"--perturb", "mass=0.1,"}), "an empty one at the end"));
+  EXPECT_TRUE(contains(refusal({"--perturb", ""}), "--perturb ''"));
+}
+
 // --- Folders: --resume and merge -----------------------------------------------------------------
 
 Config one_run(const fs::path& out, const std::string& scene_file) {
@@ -189,6 +229,37 @@ TEST(Refusals, ResumeRefusesOtherPlannerSettingsObjectiveOrShard) {
   other = c;
   other.shard_count = 2;
   EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }), "another --shard"));
+}
+
+TEST(Refusals, ResumeRefusesAnotherRobustnessCheck) {
+  const fs::path dir = scratch("changed_robustness");
+  Config c = one_run(dir / "out", "paper_a");
+  c.robustness.worlds = 2;
+  std::ostringstream quiet;
+  run_benchmark(c, false, quiet);
+  Config other = c;
+  other.robustness.perturbation.mass = 0.3;
+  EXPECT_TRUE(contains(refusal_of([&] { run_benchmark(other, true, quiet); }),
+                       "another --robustness or --perturb"));
+  // config.json holds the model; a folder written before the check existed reads as K = 0.
+  const fs::path config = dir / "out" / "config.json";
+  nlohmann::json j = nlohmann::json::parse(text_of(config));
+  EXPECT_EQ(j.at("robustness").at("worlds"), 2);
+  EXPECT_EQ(j.at("robustness").at("mass"), 0.1);
+  EXPECT_TRUE(j.at("robustness").at("model").get<std::string>().starts_with("mass x U[0.9, 1.1]"));
+  EXPECT_EQ(config_from_json(j, "c.json").robustness.worlds, 2);
+  j.erase("robustness");
+  EXPECT_EQ(config_from_json(j, "c.json").robustness.worlds, 0);
+  j["robustness"] = {{"worlds", 3}, {"mass", 5.0}, {"friction", 0.2}, {"pose_m", 0.0},
+                     {"angle_deg", 0.0}, {"force", 0.0}};
+  EXPECT_TRUE(contains(refusal_of([&] { (void)config_from_json(j, "c.json"); }),
+                       "c.json: field 'robustness': Perturbation.mass"));
+  // The run itself: one successful run, checked in two worlds.
+  const std::vector<RunRecord> records = read_records((dir / "out" / "results.jsonl").string());
+  ASSERT_EQ(records.size(), 1u);
+  ASSERT_TRUE(records[0].success);
+  EXPECT_EQ(records[0].robust_worlds, 2);
+  ASSERT_TRUE(records[0].robust_success.has_value());
 }
 
 TEST(Refusals, AMalformedConfigJsonIsNamedWithItsField) {

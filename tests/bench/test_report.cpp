@@ -22,6 +22,8 @@
 #include "physplan/bench/report.hpp"
 #include "physplan/bench/runs_csv.hpp"
 #include "physplan/bench/scaling.hpp"
+#include "physplan/bench/summary_markdown.hpp"
+#include "physplan/bench/tables.hpp"
 #include "physplan/physics/push_system.hpp"
 #include "physplan/physics/scene_svg.hpp"
 
@@ -459,15 +461,70 @@ TEST(RunsCsv, HoldsTheBestCostItsTimeAndTheSeriesLength) {
   EXPECT_EQ(field(*est, "best_cost_samples"), "0");
 }
 
+TEST(RunsCsv, HoldsTheRobustSuccessAndItsWorlds) {
+  TempDir dir("csv_robust");
+  std::vector<RunRecord> records = sample_records();
+  records[0].robust_success = 0.25;
+  records[0].robust_worlds = 20;
+  write_runs_csv(records, dir.file("runs.csv"));
+  const std::vector<std::string> lines = lines_of(read(dir.file("runs.csv")));
+  std::vector<std::string> names, first, est;
+  std::stringstream h(lines[0]), v(lines[1]), e(lines.back());
+  for (std::string x; std::getline(h, x, ',');) names.push_back(x);
+  for (std::string x; std::getline(v, x, ',');) first.push_back(x);
+  for (std::string x; std::getline(e, x, ',');) est.push_back(x);
+  for (const char* column : {"robust_success", "robust_worlds", "robustness_seconds"}) {
+    const auto at = std::find(names.begin(), names.end(), column);
+    ASSERT_NE(at, names.end()) << column;
+  }
+  const auto at = [&](const char* column) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), column) - names.begin());
+  };
+  EXPECT_EQ(first[at("robust_success")], "0.25");
+  EXPECT_EQ(first[at("robust_worlds")], "20");
+  EXPECT_EQ(est[at("robust_success")], "");  // a failed run is not checked
+  EXPECT_EQ(est[at("robust_worlds")], "0");
+}
+
+TEST(ReportSummary, RobustnessHasItsTableTestsAndAFigure) {
+  TempDir dir("robustness");
+  std::vector<RunRecord> records = sample_records();
+  for (RunRecord& r : records) {
+    if (!r.success) continue;
+    r.robust_worlds = 20;
+    r.robust_success = r.planner == "kpiece" ? 0.9 + 0.025 * r.run : 0.05 * r.run;
+  }
+  const Config config = sample_config(dir.str());
+  const BenchmarkSummary s = summarize(config, records);
+  const CellSummary* kpiece = s.find("paper_a", "kpiece");
+  ASSERT_NE(kpiece, nullptr);
+  EXPECT_EQ(kpiece->stats.at(Metric::kRobustness).n, 4);
+  EXPECT_DOUBLE_EQ(kpiece->stats.at(Metric::kRobustness).mean, 100.0 * (0.9 + 0.025 * 1.5));
+  const std::string md = summary_markdown(config, s, records, {}, "mm", {});
+  EXPECT_EQ(count_of(md, "### Robustness in perturbed worlds"), 2);  // one per scene
+  EXPECT_TRUE(md.find("| RRT vs KPIECE | ") != std::string::npos);
+  EXPECT_TRUE(md.find("in 20 perturbed worlds (mass x U[0.9, 1.1]") != std::string::npos);
+  const Table t = robustness_table(s, "paper_a");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0][1], "3/3");  // RRT: three successes, all checked
+  EXPECT_EQ(t.rows[1][1], "0/0");  // EST: none
+  const PairwiseTests tests = robustness_tests(s, records, "paper_a");
+  EXPECT_EQ(tests.tests, 1);  // only RRT vs KPIECE has values on both sides
+  const std::vector<std::string> files = write_figures(s, records, dir.str(), "mm");
+  const std::string svg = read(dir.file("figure_robustness.svg"));
+  EXPECT_NE(svg.find("Robust success"), std::string::npos);
+  EXPECT_NE(svg.find(R"(data-planner="kpiece")"), std::string::npos);
+}
+
 // --- Figures ---------------------------------------------------------------------------------
 
 TEST(Figures, AreSvgDocumentsOnePerMetric) {
   TempDir dir("figures");
   const std::vector<std::string> files = write_figures(
       summarize(sample_config(dir.str()), sample_records()), sample_records(), dir.str(), "mm");
-  ASSERT_EQ(files.size(), 8u);
+  ASSERT_EQ(files.size(), 9u);
   for (const char* name : {"time", "time_distribution", "success_over_time", "cost_over_time",
-                           "success", "action", "power", "smoothness"}) {
+                           "success", "action", "power", "smoothness", "robustness"}) {
     const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
     EXPECT_TRUE(svg.starts_with("<svg")) << name;
     EXPECT_TRUE(svg.ends_with("</svg>\n")) << name;
@@ -479,7 +536,7 @@ TEST(Figures, AreSvgDocumentsOnePerMetric) {
       EXPECT_NE(svg.find(label), std::string::npos) << name << ": " << label;
     EXPECT_NE(svg.find(R"(width="800")"), std::string::npos) << name;
   }
-  for (const char* name : {"time", "success", "action", "power", "smoothness"}) {
+  for (const char* name : {"time", "success", "action", "power", "smoothness", "robustness"}) {
     const std::string svg = read(dir.file(std::string("figure_") + name + ".svg"));
     for (const char* label : {"overall", "95 % CI"})
       EXPECT_NE(svg.find(label), std::string::npos) << name << ": " << label;

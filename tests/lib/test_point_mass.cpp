@@ -124,6 +124,27 @@ TEST(Execute, KeepsEveryStepAndGoesOnAfterAnInvalidSegment) {
   EXPECT_THROW(execute(problem, std::vector<Real>{1.0}, controls, steps), std::invalid_argument);
 }
 
+// AfterInvalid::kStop: the same execution up to the cut, and nothing after it.
+TEST(Execute, StopsAtTheFirstInvalidSegmentWhenAsked) {
+  PointMassSystem system(point_mass::narrow_passage());
+  const Problem problem = system.problem();
+  const std::vector<Real> start{4.05, 1.0, 1.0, 0.0};
+  const std::vector<Real> controls{0.0, 0.0, -10.0, 0.0};
+  const std::vector<int> steps{20, 2};
+  const Execution on = execute(problem, start, controls, steps);
+  const Execution stopped = execute(problem, start, controls, steps, AfterInvalid::kStop);
+  EXPECT_EQ(stopped.first_invalid_segment, 0);
+  ASSERT_EQ(stopped.segment_end.size(), 1u);
+  EXPECT_EQ(stopped.segment_end[0], on.segment_end[0]);
+  EXPECT_EQ(stopped.steps(), on.segment_end[0]);
+  for (int k = 0; k <= stopped.steps(); ++k)
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(stopped.state(k)[c], on.state(k)[c]) << k;
+  // A valid execution is the same either way.
+  const std::vector<int> short_steps{2, 2};
+  EXPECT_EQ(execute(problem, start, controls, short_steps, AfterInvalid::kStop).states,
+            execute(problem, start, controls, short_steps).states);
+}
+
 TEST(Execute, ReplayHandsOutTheExecutionItChecked) {
   PointMassSystem system(point_mass::open_field());
   const Problem problem = system.problem();

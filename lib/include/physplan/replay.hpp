@@ -38,12 +38,18 @@ struct Execution {
   StateView final_state() const { return state(steps()); }
 };
 
+/// What execute() does after a segment cut short by an invalid step.
+enum class AfterInvalid {
+  kGoOn,  ///< the next segment starts where it was cut (as a robot that cannot be stopped)
+  kStop,  ///< the execution ends there (a check that fails on any invalid step needs no more)
+};
+
 /// Applies controls[i] (control_dimension numbers each) for steps[i] propagation steps, segment
-/// after segment, from `start`. A segment cut short by an invalid step ends where it was cut and
-/// the next one starts there (as a robot that cannot be stopped would go on). Throws
+/// after segment, from `start`. A segment cut short by an invalid step ends where it was cut;
+/// `after` says whether the next one starts there or the execution ends. Throws
 /// std::invalid_argument if the sizes do not fit the problem.
 Execution execute(const Problem& problem, StateView start, std::span<const Real> controls,
-                  std::span<const int> steps);
+                  std::span<const int> steps, AfterInvalid after = AfterInvalid::kGoOn);
 
 /// Where each replayed segment starts.
 enum class ReplayMode {

@@ -24,6 +24,7 @@
 
 #include "physplan/physics/perturbation.hpp"
 #include "physplan/physics/scene.hpp"
+#include "physplan/replay.hpp"
 #include "physplan/types.hpp"
 
 namespace physplan::knowledge {
@@ -46,7 +47,7 @@ struct WorldReplay {
   bool rules_respected = false;    ///< physics accepted every step and no rule rejected one
   std::string broken_rule;         ///< the rule (or physics' check) that stopped it, if any
   double force_scale = 1.0;        ///< the factor its controls were applied with
-  std::vector<Real> final_state;   ///< where the replay ended
+  std::vector<Real> final_state;   ///< where the replay ended (at the first invalid step, if any)
   /// Whether the plan succeeded in this world.
   bool success() const { return reaches_goal && rules_respected; }
 };
@@ -67,9 +68,12 @@ std::uint64_t world_seed(std::uint64_t seed, int k);
 
 /// Replays `controls` (fx, fy per segment, scaled by `force_scale`) for `steps` propagation
 /// steps each, chained from the scene's start, in a push world of `scene` under the paper's
-/// rules. Throws std::invalid_argument if the sizes do not fit.
+/// rules, up to its first invalid step (the replay has failed there). Throws
+/// std::invalid_argument if the sizes do not fit. `executed` (if given) receives the execution,
+/// every step's state (to draw it).
 WorldReplay replay_in_world(const physics::Scene& scene, std::span<const Real> controls,
-                            std::span<const int> steps, double force_scale = 1.0);
+                            std::span<const int> steps, double force_scale = 1.0,
+                            Execution* executed = nullptr);
 
 /// The plan replayed in settings.worlds worlds perturbed around `scene`, world k from
 /// world_seed(seed, k). Throws std::invalid_argument for bad settings or sizes.
