@@ -50,8 +50,7 @@ WorldReplay replay_in_world(const physics::Scene& scene, std::span<const Real> c
     for (const RuleCount& c : rules.counts())
       if (c.rejected > 0 && out.broken_rule.empty()) out.broken_rule = c.name;
     const auto& stops = system.propagator().stops();
-    for (int reason = 1; reason < physics::kCountedStopReasons && out.broken_rule.empty();
-         ++reason)
+    for (int reason = 1; reason < physics::kCountedStopReasons && out.broken_rule.empty(); ++reason)
       if (stops[static_cast<std::size_t>(reason)] > 0)
         out.broken_rule = physics::to_string(static_cast<physics::StopReason>(reason));
   }

@@ -250,8 +250,8 @@ TEST(Refusals, ResumeRefusesAnotherRobustnessCheck) {
   EXPECT_EQ(config_from_json(j, "c.json").robustness.worlds, 2);
   j.erase("robustness");
   EXPECT_EQ(config_from_json(j, "c.json").robustness.worlds, 0);
-  j["robustness"] = {{"worlds", 3}, {"mass", 5.0}, {"friction", 0.2}, {"pose_m", 0.0},
-                     {"angle_deg", 0.0}, {"force", 0.0}};
+  j["robustness"] = {{"worlds", 3},   {"mass", 5.0},      {"friction", 0.2},
+                     {"pose_m", 0.0}, {"angle_deg", 0.0}, {"force", 0.0}};
   EXPECT_TRUE(contains(refusal_of([&] { (void)config_from_json(j, "c.json"); }),
                        "c.json: field 'robustness': Perturbation.mass"));
   // The run itself: one successful run, checked in two worlds.

@@ -84,8 +84,7 @@ TEST(Robustness, TheSameSeedGivesTheSameWorldsAndFraction) {
   for (int k = 0; k < a.worlds(); ++k)
     EXPECT_EQ(a.replays[k].final_state, b.replays[k].final_state) << "world " << k;
   // World k depends on the seed and k alone: checking fewer worlds gives the first ones again.
-  const Robustness first =
-      check_robustness(s.scene, s.path.controls, s.path.steps, worlds(2), 11);
+  const Robustness first = check_robustness(s.scene, s.path.controls, s.path.steps, worlds(2), 11);
   EXPECT_EQ(first.replays[1].final_state, a.replays[1].final_state);
   // Another seed, other worlds.
   const Robustness other = check_robustness(s.scene, s.path.controls, s.path.steps, settings, 12);
@@ -113,7 +112,8 @@ TEST(Robustness, SettingsRefuseWorldsOutOfRangeNamingTheField) {
     worlds(-1).validate();
     FAIL() << "accepted -1 worlds";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "RobustnessSettings.worlds = -1: expected a number of worlds in [0, 10000]");
+    EXPECT_STREQ(e.what(),
+                 "RobustnessSettings.worlds = -1: expected a number of worlds in [0, 10000]");
   }
   physics::Perturbation heavy;
   heavy.mass = 2.0;

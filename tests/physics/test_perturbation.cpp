@@ -48,8 +48,8 @@ TEST(Perturbation, ZeroAmplitudesGiveTheNominalSceneBitForBit) {
 
 TEST(Perturbation, TheSameSeedGivesTheSameWorldAndAnotherSeedAnother) {
   const Scene nominal = paper("paper_c");
-  const Perturbation model{.mass = 0.1, .friction = 0.2, .pose_m = 0.001, .angle_deg = 1.0,
-                           .force = 0.1};
+  const Perturbation model{
+      .mass = 0.1, .friction = 0.2, .pose_m = 0.001, .angle_deg = 1.0, .force = 0.1};
   const PerturbedScene a = perturb(nominal, model, 5), b = perturb(nominal, model, 5);
   expect_same_world(a.scene, b.scene);
   EXPECT_EQ(a.force_scale, b.force_scale);
@@ -59,8 +59,8 @@ TEST(Perturbation, TheSameSeedGivesTheSameWorldAndAnotherSeedAnother) {
 
 TEST(Perturbation, EveryDrawStaysWithinItsAmplitude) {
   const Scene nominal = paper("paper_a");  // millimetres: 1 mm is one unit
-  const Perturbation model{.mass = 0.1, .friction = 0.2, .pose_m = 0.001, .angle_deg = 1.0,
-                           .force = 0.05};
+  const Perturbation model{
+      .mass = 0.1, .friction = 0.2, .pose_m = 0.001, .angle_deg = 1.0, .force = 0.05};
   bool moved = false;
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
     const PerturbedScene p = perturb(nominal, model, seed);

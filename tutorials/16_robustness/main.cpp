@@ -48,7 +48,8 @@ int main() {
   const physplan::PlannerResult result = rrt.solve({.max_iterations = 40000});
   const physplan::ControlPath& path = result.path;
   physplan::Execution nominal;
-  const bool verified = replay(system.problem(), path, physplan::ReplayMode::kChained, &nominal).ok();
+  const bool verified =
+      replay(system.problem(), path, physplan::ReplayMode::kChained, &nominal).ok();
   std::printf("rrt on paper_c, seed 2: %s, %d segments, replay verified: %s\n",
               std::string(to_string(result.status)).c_str(), path.segment_count(),
               verified ? "yes" : "no");
@@ -59,13 +60,15 @@ int main() {
   knowledge::RobustnessSettings zero;
   zero.worlds = 5;
   zero.perturbation = {.mass = 0, .friction = 0, .pose_m = 0, .angle_deg = 0, .force = 0};
-  const knowledge::Robustness same = knowledge::check_robustness(scene, path.controls, path.steps, zero, 1);
+  const knowledge::Robustness same =
+      knowledge::check_robustness(scene, path.controls, path.steps, zero, 1);
   bool identical = true;
   for (const knowledge::WorldReplay& w : same.replays)
     identical = identical && w.final_state == std::vector<Real>(nominal.final_state().begin(),
                                                                 nominal.final_state().end());
-  std::printf("perturbation 0: %d of %d worlds succeed, each ends where the plan's replay ends: %s\n",
-              same.succeeded, same.worlds(), identical ? "yes" : "no");
+  std::printf(
+      "perturbation 0: %d of %d worlds succeed, each ends where the plan's replay ends: %s\n",
+      same.succeeded, same.worlds(), identical ? "yes" : "no");
   // [/tutorial:zero]
 
   // [tutorial:sweep]
@@ -94,12 +97,14 @@ int main() {
   for (const Case& c : cases) {
     knowledge::RobustnessSettings settings;
     settings.perturbation = c.model;
-    const knowledge::Robustness r = knowledge::check_robustness(scene, path.controls, path.steps, settings, 1);
+    const knowledge::Robustness r =
+        knowledge::check_robustness(scene, path.controls, path.steps, settings, 1);
     std::map<std::string, int> why;
     for (const knowledge::WorldReplay& w : r.replays)
       if (!w.success()) ++why[w.rules_respected ? "misses the goal" : w.broken_rule];
     std::string reasons;
-    for (const auto& [reason, n] : why) reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+    for (const auto& [reason, n] : why)
+      reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(n);
     std::printf("%-18s %2d of %d worlds succeed%s%s\n", c.name, r.succeeded, r.worlds(),
                 reasons.empty() ? "" : "; failed: ", reasons.c_str());
   }
@@ -119,7 +124,7 @@ int main() {
         knowledge::replay_in_world(world.scene, path.controls, path.steps, world.force_scale, &e);
     drawn_successes += r.success() ? 1 : 0;
     svg.polyline(robot_path(e), r.success() ? R"(stroke="#1d4ed8" stroke-width="1.2")"
-                                             : R"(stroke="#888" stroke-width="1")");
+                                            : R"(stroke="#888" stroke-width="1")");
     if (!r.success()) {
       const Real x = r.final_state[0], y = r.final_state[1];
       svg.line(x - 3, y - 3, x + 3, y + 3, R"(stroke="#444" stroke-width="1.5")");

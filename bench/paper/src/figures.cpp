@@ -182,13 +182,13 @@ void robustness_figure(const std::string& file, const BenchmarkSummary& s,
     if (c != nullptr && c->successes > 0 && c->stats.at(Metric::kRobustness).n == 0)
       bar.note = "not checked";
   }
-  const BarFigure f{"Robust success: share of perturbed worlds a plan still solves",
-                    Axis::linear(0.0, 100.0, "robust success [%], mean over successful runs", 0.0,
-                                 100.0),
-                    std::nullopt,
-                    "",
-                    {"each bar: the runs'", "mean share"},
-                    true};
+  const BarFigure f{
+      "Robust success: share of perturbed worlds a plan still solves",
+      Axis::linear(0.0, 100.0, "robust success [%], mean over successful runs", 0.0, 100.0),
+      std::nullopt,
+      "",
+      {"each bar: the runs'", "mean share"},
+      true};
   draw_bars(file, f, groups, s.planners, bars);
 }
 

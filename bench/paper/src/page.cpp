@@ -96,7 +96,8 @@ std::string robustness(const Config& config, const BenchmarkSummary& s,
   const bool checked = std::any_of(records.begin(), records.end(), [&](const RunRecord& r) {
     return r.scene == scene && r.robust_success.has_value();
   });
-  if (!checked) return out + "<p>No run was checked (<code>--robustness 0</code>, or none succeeded).</p>\n";
+  if (!checked)
+    return out + "<p>No run was checked (<code>--robustness 0</code>, or none succeeded).</p>\n";
   out += "<p class=\"note\">" +
          esc(fmt::format("The share of {} perturbed worlds ({}) in which a successful run's "
                          "controls, replayed open-loop, reach the goal with every rule respected.",

@@ -26,9 +26,8 @@ json robustness_json(const knowledge::RobustnessSettings& r) {
           {"pose_m", p.pose_m},
           {"angle_deg", p.angle_deg},
           {"force", p.force},
-          {"model", p.describe() +
-                        "; every draw uniform, world k seeded from the run's seed and k "
-                        "(physics/perturbation.hpp)"}};
+          {"model", p.describe() + "; every draw uniform, world k seeded from the run's seed and k "
+                                   "(physics/perturbation.hpp)"}};
 }
 
 }  // namespace
@@ -147,8 +146,7 @@ Config config_from_json(const json& j, const std::string& file) {
     return c;
   }
   const json& r = read.at(j, "robustness");
-  c.robustness.worlds =
-      static_cast<int>(read.integer(r, "worlds", 0, knowledge::kMaxWorlds));
+  c.robustness.worlds = static_cast<int>(read.integer(r, "worlds", 0, knowledge::kMaxWorlds));
   physics::Perturbation& p = c.robustness.perturbation;
   p.mass = read.number(r, "mass");
   p.friction = read.number(r, "friction");

@@ -78,9 +78,9 @@ std::vector<PreparedScene> prepare_scenes(const Config& config) {
     const double pose_m = config.robustness.perturbation.pose_m;
     if (config.robustness.worlds > 0 && pose_m > 0.0 &&
         physics::metres_per_length_unit(scene.length_unit) == 0.0)
-      throw std::invalid_argument(
-          "--perturb pose: scene '" + s.name + "' (" + s.file + ") has length_unit '" +
-          scene.length_unit + "': expected mm, cm or m to jitter its start poses (or pose=0m)");
+      throw std::invalid_argument("--perturb pose: scene '" + s.name + "' (" + s.file +
+                                  ") has length_unit '" + scene.length_unit +
+                                  "': expected mm, cm or m to jitter its start poses (or pose=0m)");
     SharedEstimates shared = shared_estimates(config, scene);
     scenes.push_back({std::move(scene), shared});
   }

@@ -54,8 +54,7 @@ void write_runs_csv(const std::vector<RunRecord>& records, const std::string& fi
       {"steps_checked", [&](const RunRecord& r) { return integer(r.steps_checked); }},
       {"robust_success", [](const RunRecord& r) { return exact_number(r.robust_success); }},
       {"robust_worlds", [&](const RunRecord& r) { return integer(r.robust_worlds); }},
-      {"robustness_seconds",
-       [](const RunRecord& r) { return exact_number(r.robustness_seconds); }},
+      {"robustness_seconds", [](const RunRecord& r) { return exact_number(r.robustness_seconds); }},
       {"wall_seconds", [](const RunRecord& r) { return exact_number(r.wall_seconds); }},
       // The best cost under config.json's "objective" that the run reached, when, and how many
       // samples its best-cost-over-time series has; the first two empty without a solution.

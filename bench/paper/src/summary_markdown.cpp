@@ -49,8 +49,7 @@ std::string cost_section(const Config& config, const BenchmarkSummary& s,
 // The robust success of the successful runs, and its pairwise tests.
 std::string robustness_section(const Config& config, const BenchmarkSummary& s,
                                const std::vector<RunRecord>& records, const std::string& scene) {
-  if (config.robustness.worlds == 0)
-    return "Not checked (`--robustness 0`).\n";
+  if (config.robustness.worlds == 0) return "Not checked (`--robustness 0`).\n";
   std::string out = fmt::format(
       "Each successful run's controls replayed open-loop in {} perturbed worlds ({}; world k "
       "seeded from the run's seed and k): its robust success is the share of those worlds in "
@@ -66,8 +65,7 @@ std::string robustness_section(const Config& config, const BenchmarkSummary& s,
       tests.tests, p_value(tests.threshold));
   out += markdown(tests.table) + "\n";
   if (tests.readings.empty())
-    out += fmt::format("No pair of planners differs at p < 0.05 on {} in robust success.\n",
-                       scene);
+    out += fmt::format("No pair of planners differs at p < 0.05 on {} in robust success.\n", scene);
   for (const std::string& r : tests.readings) out += "- " + r + "\n";
   return out;
 }

@@ -186,6 +186,24 @@ PairwiseTests tabulate(const std::vector<std::pair<std::string, std::vector<Pair
   return out;
 }
 
+using Pairs = std::vector<std::pair<std::string, std::vector<PairTest>>>;
+
+// Every pair of planners that ran on `scene`, in the summary's order, named "A vs B", with the
+// tests `tests_of(a, b)` makes of their two cells.
+template <typename TestsOf>
+Pairs planner_pairs(const BenchmarkSummary& s, const std::string& scene, TestsOf tests_of) {
+  Pairs pairs;
+  for (std::size_t i = 0; i < s.planners.size(); ++i)
+    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
+      const CellSummary* a = s.find(scene, s.planners[i]);
+      const CellSummary* b = s.find(scene, s.planners[j]);
+      if (a == nullptr || b == nullptr) continue;
+      pairs.emplace_back(planner_label(a->planner) + " vs " + planner_label(b->planner),
+                         tests_of(*a, *b));
+    }
+  return pairs;
+}
+
 }  // namespace
 
 std::string cost_text(double cost) { return std::isfinite(cost) ? num(cost) : "∞"; }
@@ -216,19 +234,13 @@ PairwiseTests cost_tests(const BenchmarkSummary& s, const std::vector<RunRecord>
                          const std::string& scene, const std::string& length_unit) {
   const ObjectiveInfo info = objective_info(s.objective);
   const std::vector<double> times = cost_checkpoints(s.time_limit);
-  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
-  for (std::size_t i = 0; i < s.planners.size(); ++i)
-    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
-      if (s.find(scene, s.planners[i]) == nullptr || s.find(scene, s.planners[j]) == nullptr)
-        continue;
-      std::vector<PairTest> tests;
-      tests.reserve(times.size());
-      for (double t : times)
-        tests.push_back(
-            cost_test(s.planners[i], s.planners[j], records, scene, t, info, length_unit));
-      pairs.emplace_back(planner_label(s.planners[i]) + " vs " + planner_label(s.planners[j]),
-                         std::move(tests));
-    }
+  const Pairs pairs = planner_pairs(s, scene, [&](const CellSummary& a, const CellSummary& b) {
+    std::vector<PairTest> tests;
+    tests.reserve(times.size());
+    for (double t : times)
+      tests.push_back(cost_test(a.planner, b.planner, records, scene, t, info, length_unit));
+    return tests;
+  });
   std::vector<std::string> columns;
   columns.reserve(times.size());
   for (double t : times) columns.push_back("at " + num(t) + " s");
@@ -247,44 +259,31 @@ Table robustness_table(const BenchmarkSummary& s, const std::string& scene) {
     const CellSummary* c = s.find(scene, planner);
     if (c == nullptr) continue;
     const metrics::Statistics& st = c->stats.at(Metric::kRobustness);
-    t.rows.push_back({planner_label(planner), fmt::format("{}/{}", st.n, c->successes),
-                      st.n > 0 ? num(st.mean) : kDash, st.n >= 2 ? interval(cut(st.mean_ci)) : kDash,
-                      st.n > 0 ? num(st.median) : kDash,
-                      st.n >= 2 ? interval(st.median_ci) : kDash});
+    t.rows.push_back(
+        {planner_label(planner), fmt::format("{}/{}", st.n, c->successes),
+         st.n > 0 ? num(st.mean) : kDash, st.n >= 2 ? interval(cut(st.mean_ci)) : kDash,
+         st.n > 0 ? num(st.median) : kDash, st.n >= 2 ? interval(st.median_ci) : kDash});
   }
   return t;
 }
 
 PairwiseTests robustness_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
                                const std::string& scene) {
-  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
-  for (std::size_t i = 0; i < s.planners.size(); ++i)
-    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
-      const CellSummary* a = s.find(scene, s.planners[i]);
-      const CellSummary* b = s.find(scene, s.planners[j]);
-      if (a == nullptr || b == nullptr) continue;
-      pairs.emplace_back(
-          planner_label(a->planner) + " vs " + planner_label(b->planner),
-          std::vector<PairTest>{
-              metric_test(*a, *b, robustness_info(), records, scene, s.time_limit, "L")});
-    }
+  const Pairs pairs = planner_pairs(s, scene, [&](const CellSummary& a, const CellSummary& b) {
+    return std::vector<PairTest>{
+        metric_test(a, b, robustness_info(), records, scene, s.time_limit, "L")};
+  });
   return tabulate(pairs, {robustness_info().title});
 }
 
 PairwiseTests pairwise_tests(const BenchmarkSummary& s, const std::vector<RunRecord>& records,
                              const std::string& scene, const std::string& length_unit) {
-  std::vector<std::pair<std::string, std::vector<PairTest>>> pairs;
-  for (std::size_t i = 0; i < s.planners.size(); ++i)
-    for (std::size_t j = i + 1; j < s.planners.size(); ++j) {
-      const CellSummary* a = s.find(scene, s.planners[i]);
-      const CellSummary* b = s.find(scene, s.planners[j]);
-      if (a == nullptr || b == nullptr) continue;
-      std::vector<PairTest> tests{success_test(*a, *b, scene)};
-      for (const MetricInfo& info : metric_infos())
-        tests.push_back(metric_test(*a, *b, info, records, scene, s.time_limit, length_unit));
-      pairs.emplace_back(planner_label(a->planner) + " vs " + planner_label(b->planner),
-                         std::move(tests));
-    }
+  const Pairs pairs = planner_pairs(s, scene, [&](const CellSummary& a, const CellSummary& b) {
+    std::vector<PairTest> tests{success_test(a, b, scene)};
+    for (const MetricInfo& info : metric_infos())
+      tests.push_back(metric_test(a, b, info, records, scene, s.time_limit, length_unit));
+    return tests;
+  });
   std::vector<std::string> columns{"success"};
   for (const MetricInfo& info : metric_infos()) columns.push_back(info.title);
   return tabulate(pairs, columns);

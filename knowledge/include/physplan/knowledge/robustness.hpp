@@ -34,8 +34,8 @@ inline constexpr int kMaxWorlds = 10000;
 
 /// How a plan's robustness is checked.
 struct RobustnessSettings {
-  int worlds = 20;                    ///< K perturbed worlds, in [0, 10000] (0: no check)
-  physics::Perturbation perturbation; ///< how each world differs from the scene
+  int worlds = 20;                     ///< K perturbed worlds, in [0, 10000] (0: no check)
+  physics::Perturbation perturbation;  ///< how each world differs from the scene
 
   /// Throws std::invalid_argument naming the field and its range.
   void validate() const;
@@ -43,11 +43,11 @@ struct RobustnessSettings {
 
 /// One perturbed world's replay.
 struct WorldReplay {
-  bool reaches_goal = false;       ///< the robot's final state is in the goal disc
-  bool rules_respected = false;    ///< physics accepted every step and no rule rejected one
-  std::string broken_rule;         ///< the rule (or physics' check) that stopped it, if any
-  double force_scale = 1.0;        ///< the factor its controls were applied with
-  std::vector<Real> final_state;   ///< where the replay ended (at the first invalid step, if any)
+  bool reaches_goal = false;      ///< the robot's final state is in the goal disc
+  bool rules_respected = false;   ///< physics accepted every step and no rule rejected one
+  std::string broken_rule;        ///< the rule (or physics' check) that stopped it, if any
+  double force_scale = 1.0;       ///< the factor its controls were applied with
+  std::vector<Real> final_state;  ///< where the replay ended (at the first invalid step, if any)
   /// Whether the plan succeeded in this world.
   bool success() const { return reaches_goal && rules_respected; }
 };

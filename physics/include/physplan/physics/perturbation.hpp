@@ -57,9 +57,9 @@ inline constexpr int kPoseDraws = 8;
 
 /// A perturbed world: its scene, and the factor every control force is multiplied by.
 struct PerturbedScene {
-  Scene scene;              ///< the nominal scene with the draws applied
-  double force_scale = 1.0; ///< the actuator's error: apply controls x force_scale
-  int poses_kept = 0;       ///< starts left nominal because no jittered draw fitted
+  Scene scene;               ///< the nominal scene with the draws applied
+  double force_scale = 1.0;  ///< the actuator's error: apply controls x force_scale
+  int poses_kept = 0;        ///< starts left nominal because no jittered draw fitted
 };
 
 /// Metres per length unit of a scene ("mm": 0.001, "cm": 0.01, "m": 1), or 0 if the unit is

@@ -151,9 +151,9 @@ RunRecord record_from_json(const nlohmann::json& j);
 /// The fields of a record that time the run: they differ from machine to machine and from one
 /// run to the next. Every other field is the same for the same seed, however the runs are split
 /// across processes, shards and resumed sessions.
-inline const std::vector<std::string> kTimingFields{"time",         "propagate_seconds",
-                                                    "other_seconds", "wall_seconds",
-                                                    "best_cost_seconds", "robustness_seconds"};
+inline const std::vector<std::string> kTimingFields{
+    "time",         "propagate_seconds", "other_seconds",
+    "wall_seconds", "best_cost_seconds", "robustness_seconds"};
 /// The record as JSON without its timing fields.
 nlohmann::json without_timing(const RunRecord& r);
 /// Two records that agree on every non-timing field.
