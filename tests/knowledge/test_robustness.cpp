@@ -11,6 +11,7 @@
 #include "physplan/knowledge/rule_set.hpp"
 #include "physplan/planners/rrt.hpp"
 #include "physplan/replay.hpp"
+#include "physplan/testing_support/refusal.hpp"
 
 namespace physplan::knowledge {
 namespace {
@@ -108,16 +109,13 @@ TEST(Robustness, ForceScaleOfOneIsTheNominalReplay) {
 }
 
 TEST(Robustness, SettingsRefuseWorldsOutOfRangeNamingTheField) {
-  try {
-    worlds(-1).validate();
-    FAIL() << "accepted -1 worlds";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "RobustnessSettings.worlds = -1: expected a number of worlds in [0, 10000]");
-  }
+  testing_support::expect_refusal_naming(
+      "RobustnessSettings.worlds = -1: expected a number of "
+      "worlds in [0, 10000]",
+      [] { worlds(-1).validate(); });
   physics::Perturbation heavy;
   heavy.mass = 2.0;
-  EXPECT_THROW(worlds(1, heavy).validate(), std::invalid_argument);
+  testing_support::expect_refusal_naming("Perturbation.mass", [&] { worlds(1, heavy).validate(); });
 }
 
 }  // namespace

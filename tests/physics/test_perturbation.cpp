@@ -8,6 +8,7 @@
 #include <string>
 
 #include "physplan/physics/perturbation.hpp"
+#include "physplan/testing_support/refusal.hpp"
 
 namespace physplan::physics {
 namespace {
@@ -101,12 +102,8 @@ TEST(Perturbation, AJitteredStartNeverOverlapsAnotherBody) {
 TEST(Perturbation, BadModelsAreRefusedNamingTheField) {
   Perturbation p;
   p.mass = 1.5;
-  try {
-    p.validate();
-    FAIL() << "accepted mass 1.5";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "Perturbation.mass = 1.500000: expected a fraction in [0, 0.9]");
-  }
+  testing_support::expect_refusal_naming(
+      "Perturbation.mass = 1.500000: expected a fraction in [0, 0.9]", [&] { p.validate(); });
   p = {};
   p.friction = std::nan("");
   EXPECT_THROW(p.validate(), std::invalid_argument);

@@ -7,10 +7,12 @@
 #include <random>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 #include "physplan/physics/scene.hpp"
+#include "room.hpp"
 #include "scene_error.hpp"
 
 namespace pp = physplan::physics;
@@ -26,13 +28,7 @@ std::string room(const std::string& bodies, const std::string& more = "",
          robot +
          "\n"
          "goal: {position: [100, 100], radius: 10}\n" +
-         more +
-         "bodies:\n"
-         "  - {name: south, shape: box, size: [300, 2, 50], pose: [0, -150, 0], category: fixed}\n"
-         "  - {name: north, shape: box, size: [300, 2, 50], pose: [0, 150, 0], category: fixed}\n"
-         "  - {name: west, shape: box, size: [2, 300, 50], pose: [-150, 0, 0], category: fixed}\n"
-         "  - {name: east, shape: box, size: [2, 300, 50], pose: [150, 0, 0], category: fixed}\n" +
-         bodies;
+         more + "bodies:\n" + physplan::testing_support::kRoomWalls + bodies;
 }
 
 std::string cube(const std::string& name, double x, double y, double yaw = 0.0,
@@ -81,26 +77,26 @@ TEST(SceneChecks, RefusesLengthsOutsideTheAcceptedRange) {
             "t.yaml:2: robot.radius: 20000: expected a length in [0.1, 10000] units");
 }
 
-TEST(SceneChecks, RefusesErpAndCfmOutsideOdesRanges) {
-  EXPECT_EQ(error_of(room("", "world: {erp: 1.5}\n")),
-            "t.yaml:4: world.erp: 1.5: expected an error reduction parameter in [0, 1]");
-  EXPECT_EQ(error_of(room("", "world: {cfm: -1.0e-9}\n")),
-            "t.yaml:4: world.cfm: -1e-09: expected a constraint force mixing in [0, 1]");
-  EXPECT_EQ(error_of(room("", "world: {contact: {soft_erp: -0.1}}\n")),
-            "t.yaml:4: world.contact.soft_erp: -0.1: expected an error reduction parameter in "
-            "[0, 1]");
-  EXPECT_NO_THROW(pp::parse_scene(
-      room("", "world: {erp: 0, cfm: 0, contact: {soft_erp: 1, soft_cfm: 1}}\n"), "t"));
-}
-
-TEST(SceneChecks, BoundsTheOdeStepAndTheOdeStepsPerPropagationStep) {
-  EXPECT_EQ(error_of(room("", "world: {ode_step: 1.0e-7}\n")),
-            "t.yaml:4: world.ode_step: 1e-07: expected a step in [0.0001, 1] s");
-  EXPECT_EQ(error_of(room("", "world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.2}\n")),
-            "t.yaml:5: planning.propagation_step: 0.2: expected at most 1000 steps of "
-            "world.ode_step (0.0001)");
-  EXPECT_NO_THROW(pp::parse_scene(
-      room("", "world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.1}\n"), "t"));
+// The world's and the planning step's settings: each out of range with the loader's message,
+// then the edges of the ranges, which are inside.
+TEST(SceneChecks, RefusesWorldSettingsOutsideTheirRangesNamingTheRange) {
+  const std::pair<const char*, const char*> refused[] = {
+      {"world: {erp: 1.5}\n",
+       "t.yaml:4: world.erp: 1.5: expected an error reduction parameter in [0, 1]"},
+      {"world: {cfm: -1.0e-9}\n",
+       "t.yaml:4: world.cfm: -1e-09: expected a constraint force mixing in [0, 1]"},
+      {"world: {contact: {soft_erp: -0.1}}\n",
+       "t.yaml:4: world.contact.soft_erp: -0.1: expected an error reduction parameter in [0, 1]"},
+      {"world: {ode_step: 1.0e-7}\n",
+       "t.yaml:4: world.ode_step: 1e-07: expected a step in [0.0001, 1] s"},
+      {"world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.2}\n",
+       "t.yaml:5: planning.propagation_step: 0.2: expected at most 1000 steps of "
+       "world.ode_step (0.0001)"},
+  };
+  for (const auto& [settings, error] : refused) EXPECT_EQ(error_of(room("", settings)), error);
+  for (const char* settings : {"world: {erp: 0, cfm: 0, contact: {soft_erp: 1, soft_cfm: 1}}\n",
+                               "world: {ode_step: 0.0001}\nplanning: {propagation_step: 0.1}\n"})
+    EXPECT_NO_THROW(pp::parse_scene(room("", settings), "t")) << settings;
 }
 
 TEST(SceneChecks, RefusesABodyOverlappingAWallWithBothNames) {
