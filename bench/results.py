@@ -187,11 +187,25 @@ def best_cost(record):
 
 
 def robust_fraction(record):
-    """The share of perturbed replays that reached the goal, or None where not recorded."""
-    return record.get("robust_fraction")
+    """The share of perturbed worlds in which the plan succeeded, or None where not checked."""
+    return record.get("robust_success")
 
 
-def optimising_table(records, objective, limit, runs):
+def robustness_readings(summary):
+    """Per scene, the pairwise robustness tests' readings of a run's summary.md."""
+    readings, scene, inside = {}, None, False
+    for line in summary.read_text().splitlines():
+        if line.startswith("## "):
+            scene, inside = line[3:].strip(), False
+        elif line.startswith("### "):
+            inside = line.startswith("### Robustness")
+        elif inside and scene in SCENES and (line.startswith("- ") or line.startswith("No pair")):
+            readings.setdefault(scene, []).append(
+                line if line.startswith("- ") else f"- {scene}: {line}")
+    return readings
+
+
+def optimising_table(records, objective, limit, runs, summary=None):
     by = {}
     for r in records:
         by.setdefault((r["planner"], r["scene"]), []).append(r)
@@ -227,7 +241,14 @@ def optimising_table(records, objective, limit, runs):
                       if r["success"] and robust_fraction(r) is not None]
             cells.append(f"{statistics.mean(values):.0%} ({len(values)} runs)" if values else "-")
         out.append(f"| {NAMES[p]} | " + " | ".join(cells) + " |")
-    return table + "\n\n" + "\n".join(out)
+    table += "\n\nRobust success: the share of the perturbed worlds (config.json's model) in which a " \
+             "solved run's controls, replayed open-loop, still reach the goal under the rules.\n\n"
+    table += "\n".join(out)
+    if summary is not None and summary.exists():
+        readings = robustness_readings(summary)
+        table += "\n\nPairwise Mann-Whitney U tests on robust success (summary.md):\n\n" + \
+            "\n".join(line for s in SCENES for line in readings.get(s, []))
+    return table
 
 
 def tables_with_rows(markdown):
@@ -345,7 +366,7 @@ summary.md.
 `physplan-bench {" ".join(str(f) for f in flags)}`; the report (summary.md has the pairwise tests
 and the cost at fixed times): `{shown(folder)}`.
 
-{optimising_table(load_records(folder), objective, limit, args.runs)}
+{optimising_table(load_records(folder), objective, limit, args.runs, folder / "summary.md")}
 """)
         written["optimising"] = f"""## An optimising planner: SST on the paper's criteria
 

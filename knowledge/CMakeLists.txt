@@ -6,5 +6,6 @@ physplan_add_module(knowledge SOURCES
   src/rule_set.cpp
   src/rules.cpp
   src/rule_registry.cpp
+  src/robustness.cpp
   PUBLIC_DEPS physplan_core physplan_physics
 )

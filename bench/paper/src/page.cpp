@@ -2,6 +2,7 @@
 // The report's page: see page.hpp. Sections: pieces of HTML, the sections of the page, the page.
 #include "physplan/bench/page.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -88,6 +89,35 @@ std::string links(const BenchmarkSummary& s, const std::string& out_dir) {
   return out;
 }
 
+// The robust success of the successful runs (summary.md says how it is measured) and its tests.
+std::string robustness(const Config& config, const BenchmarkSummary& s,
+                       const std::vector<RunRecord>& records, const std::string& scene) {
+  std::string out = "<h3>Robustness in perturbed worlds</h3>\n";
+  const bool checked = std::any_of(records.begin(), records.end(), [&](const RunRecord& r) {
+    return r.scene == scene && r.robust_success.has_value();
+  });
+  if (!checked)
+    return out + "<p>No run was checked (<code>--robustness 0</code>, or none succeeded).</p>\n";
+  out += "<p class=\"note\">" +
+         esc(fmt::format("The share of {} perturbed worlds ({}) in which a successful run's "
+                         "controls, replayed open-loop, reach the goal with every rule respected.",
+                         config.robustness.worlds, config.robustness.perturbation.describe())) +
+         "</p>\n" + html(robustness_table(s, scene));
+  const PairwiseTests t = robustness_tests(s, records, scene);
+  if (t.table.rows.empty()) return out;
+  out += "<p class=\"note\">" +
+         esc(fmt::format("Mann-Whitney U, two-sided; * p < 0.05, ** below Bonferroni's 0.05 / {} "
+                         "= {}.",
+                         t.tests, p_value(t.threshold))) +
+         "</p>\n" + html(t.table);
+  if (t.readings.empty())
+    out += "<p>" +
+           esc(fmt::format("No pair of planners differs at p < 0.05 on {} in robust success.",
+                           scene)) +
+           "</p>\n";
+  return out + list(t.readings);
+}
+
 // The best cost over time at fixed times, and its pairwise tests (as summary.md has them).
 std::string cost_tables(const Config& config, const BenchmarkSummary& s,
                         const std::vector<RunRecord>& records, const std::string& scene,
@@ -136,6 +166,7 @@ std::string scene_section(const Config& config, std::size_t index, const SceneIn
            (info->scene ? "" : " (could not be read: " + esc(info->error) + ")") + "</p>\n";
   out += tables(s, records, scene, length_unit, true);
   out += cost_tables(config, s, records, scene, length_unit);
+  out += robustness(config, s, records, scene);
   std::string trees, animations;
   for (const std::string& planner : s.planners) {
     const std::string label = planner_label(planner);
