@@ -26,6 +26,12 @@ Real radical_inverse(int i, int base) {
   return result;
 }
 
+// The bin of `offset` among `count` bins of `size` from 0, clamped: a point on the upper bound
+// belongs to the last (OMPL does the same), a point outside to the nearest.
+int bin(Real offset, Real size, int count) {
+  return static_cast<int>(std::clamp(std::floor(offset / size), 0.0, static_cast<Real>(count - 1)));
+}
+
 // The metric-key axis that holds state coordinate `coord`, or -1.
 int metric_axis_of(const Problem& problem, int coord) {
   const CoordinateProjection& metric = problem.state_space->metric();
@@ -76,12 +82,9 @@ Location Decomposition::locate(const Point& p) const {
   const std::array<int, 2> counts{settings_.grid_columns, settings_.grid_rows};
   std::array<int, 2> region{}, cell{};
   for (int a = 0; a < 2; ++a) {
-    // Clamped: a point on the upper bound belongs to the last region (OMPL does the same).
-    const Real r = std::floor((p[a] - low_[a]) / region_size_[a]);
-    region[a] = static_cast<int>(std::clamp(r, 0.0, static_cast<Real>(counts[a] - 1)));
+    region[a] = bin(p[a] - low_[a], region_size_[a], counts[a]);
     const Real offset = p[a] - (low_[a] + region[a] * region_size_[a]);
-    const Real c = std::floor(offset / cell_size_[a]);
-    cell[a] = static_cast<int>(std::clamp(c, 0.0, static_cast<Real>(settings_.coverage_cells - 1)));
+    cell[a] = bin(offset, cell_size_[a], settings_.coverage_cells);
   }
   return {static_cast<Index>(region[1] * settings_.grid_columns + region[0]),
           cell[1] * settings_.coverage_cells + cell[0]};

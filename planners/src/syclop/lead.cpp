@@ -9,45 +9,38 @@ namespace physplan::syclop {
 LeadGraph::LeadGraph(const Decomposition& decomposition)
     : decomposition_(decomposition),
       cells_(static_cast<std::size_t>(decomposition.cells_per_region())),
-      heap_(distance_, IndexedHeap::Order::kSmallestFirst) {
-  const auto regions = static_cast<std::size_t>(decomposition.region_count());
-  const auto edges = static_cast<std::size_t>(decomposition.edge_count());
-  region_cells_.resize(regions * cells_);
-  edge_cells_.resize(edges * cells_);
-  for (auto* v : {&region_coverage_, &region_selections_}) v->resize(regions);
-  for (auto* v : {&edge_coverage_, &edge_inclusions_}) v->resize(edges);
-  for (auto* v : {&alpha_, &distance_}) v->resize(regions);
-  edge_factor_.resize(edges);
-  parent_.resize(regions);
+      distance_(static_cast<std::size_t>(decomposition.region_count())),
+      heap_(distance_, IndexedHeap::Order::kSmallestFirst),
+      parent_(distance_.size()) {
   for (Index r = 0; r < decomposition.region_count(); ++r) {
     const Real f = decomposition.free_volume(r);
     free_volume4_.push_back(f * f * f * f);
   }
   clear();
-  heap_.reserve(regions);
-  stack_.reserve(regions);
-  shuffled_.reserve(regions);
+  heap_.reserve(distance_.size());
+  stack_.reserve(distance_.size());
+  shuffled_.reserve(distance_.size());
 }
 
+// Sizes the estimates the first time; later, assigning to the same size allocates nothing.
 void LeadGraph::clear() {
-  for (auto* v : {&region_cells_, &edge_cells_}) std::fill(v->begin(), v->end(), false);
-  for (auto* v : {&region_coverage_, &region_selections_, &edge_coverage_, &edge_inclusions_})
-    std::fill(v->begin(), v->end(), 0);
-  std::fill(edge_factor_.begin(), edge_factor_.end(), 1.0);
-  for (std::size_t r = 0; r < alpha_.size(); ++r) alpha_[r] = 1.0 / free_volume4_[r];
+  const auto regions = static_cast<std::size_t>(decomposition_.region_count());
+  const auto edges = static_cast<std::size_t>(decomposition_.edge_count());
+  region_cells_.assign(regions * cells_, false);
+  edge_cells_.assign(edges * cells_, false);
+  for (auto* v : {&region_coverage_, &region_selections_}) v->assign(regions, 0);
+  for (auto* v : {&edge_coverage_, &edge_inclusions_}) v->assign(edges, 0);
 }
 
 bool LeadGraph::add_coverage(Index region, int cell) {
   if (!reach(region_cells_, region, cell)) return false;
   ++region_coverage_[region];
-  alpha_[region] = 1.0 / ((1.0 + region_coverage_[region]) * free_volume4_[region]);
   return true;
 }
 
 bool LeadGraph::add_crossing(Index edge, int cell) {
   if (!reach(edge_cells_, edge, cell)) return false;
   ++edge_coverage_[edge];
-  update_edge_factor(edge);
   return true;
 }
 
@@ -59,19 +52,9 @@ bool LeadGraph::reach(std::vector<bool>& reached, Index i, int cell) const {
   return true;
 }
 
-// Every edge of the lead counts the inclusion, crossed or not (the paper's nsel): a lead followed
-// again and again without the tree connecting its regions any better grows dearer, quadratically.
 void LeadGraph::add_lead(std::span<const Index> lead) {
-  for (std::size_t i = 0; i + 1 < lead.size(); ++i) {
-    const Index edge = decomposition_.find_edge(lead[i], lead[i + 1]);
-    ++edge_inclusions_[edge];
-    update_edge_factor(edge);
-  }
-}
-
-void LeadGraph::update_edge_factor(Index edge) {
-  const Real sel = edge_inclusions_[edge], conn = edge_coverage_[edge];
-  edge_factor_[edge] = (1.0 + sel * sel) / (1.0 + conn * conn);
+  for (std::size_t i = 0; i + 1 < lead.size(); ++i)
+    ++edge_inclusions_[decomposition_.find_edge(lead[i], lead[i + 1])];
 }
 
 // Dijkstra's search under edge_cost(), from the estimates as they are now; it stops once `to` is
@@ -85,10 +68,10 @@ void LeadGraph::shortest_lead(Index from, Index to, std::vector<Index>& lead) {
   while (!heap_.empty() && heap_.top() != to) {
     const Index r = heap_.top();  // the nearest region not settled yet
     heap_.remove(r);
-    for (Index e = decomposition_.first_edge(r); e < decomposition_.first_edge(r + 1); ++e) {
+    for (const Index e : decomposition_.edges(r)) {
       const Index s = decomposition_.edge_target(e);
       const bool settled = !heap_.contains(s) && distance_[s] < std::numeric_limits<Real>::max();
-      const Real through_r = distance_[r] + edge_factor_[e] * alpha_[r] * alpha_[s];
+      const Real through_r = distance_[r] + edge_cost(e);
       if (settled || through_r >= distance_[s]) continue;
       distance_[s] = through_r;
       parent_[s] = r;
@@ -110,7 +93,8 @@ void LeadGraph::random_lead(Index from, Index to, Rng& rng, std::vector<Index>& 
     const Index r = stack_.back();
     stack_.pop_back();
     shuffled_.clear();
-    for (const Index s : decomposition_.neighbours(r)) {
+    for (const Index e : decomposition_.edges(r)) {
+      const Index s = decomposition_.edge_target(e);
       if (parent_[s] != kNoIndex) continue;
       parent_[s] = r;
       shuffled_.push_back(s);

@@ -47,16 +47,8 @@ void Syclop::setup() {
   if (!decomposition_) decomposition_.emplace(problem_, settings_.decomposition);
   if (!graph_) {
     graph_.emplace(*decomposition_);
-    const syclop::LowLevelContext context{.problem = problem_,
-                                          .decomposition = *decomposition_,
-                                          .tree = tree_,
-                                          .rng = rng_,
-                                          .goal_bias = settings_.goal_bias,
-                                          .nearest = settings_.nearest};
-    if (low_level_kind_ == syclop::LowLevelKind::kRrt)
-      low_level_ = std::make_unique<syclop::LowLevelRrt>(context);
-    else
-      low_level_ = std::make_unique<syclop::LowLevelEst>(context);
+    low_level_ = syclop::make_low_level(low_level_kind_, {problem_, *decomposition_, tree_, rng_,
+                                                          settings_.goal_bias, settings_.nearest});
   }
   restart_window_ = settings_.restart_after;
   plant();
@@ -68,7 +60,6 @@ void Syclop::plant() {
   best_node_ = add_node(kNoIndex, problem_.start, u_, 0);
   graph_->add_coverage(tree_.location[best_node_].region, tree_.location[best_node_].cell);
   without_progress_ = 0;
-  goal_regions_.clear();
   for (int i = 0; problem_.goal->can_sample() && i < kGoalRegionSamples; ++i) {
     problem_.goal->sample_metric(rng_, goal_key_);
     goal_regions_.push_back(decomposition_->locate(decomposition_->from_metric(goal_key_)).region);

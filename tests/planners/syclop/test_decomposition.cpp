@@ -23,9 +23,9 @@ TEST(SyclopDecomposition, NumbersRegionsRowByRowAndLinksTheEightNeighbours) {
   EXPECT_EQ(region_at(d, 1.5, 0.5), 1);
   EXPECT_EQ(region_at(d, 0.5, 1.5), 10);
   EXPECT_EQ(region_at(d, 10.0, 10.0), 99);  // the upper bound belongs to the last region
-  EXPECT_EQ(d.neighbours(0).size(), 3u);    // a corner
-  EXPECT_EQ(d.neighbours(5).size(), 5u);    // a side
-  EXPECT_EQ(d.neighbours(55).size(), 8u);   // inside
+  EXPECT_EQ(d.edges(0).size(), 3u);         // a corner
+  EXPECT_EQ(d.edges(5).size(), 5u);         // a side
+  EXPECT_EQ(d.edges(55).size(), 8u);        // inside
   for (Index e = 0; e < d.edge_count(); ++e)
     EXPECT_NE(d.find_edge(d.edge_target(e), d.edge_source(e)), kNoIndex) << "edge " << e;
   EXPECT_FALSE(d.adjacent(0, 2));

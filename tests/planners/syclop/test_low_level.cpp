@@ -22,9 +22,7 @@ struct HandFilledTree {
         tree(4, 2, decomposition.region_count()),
         low_level(make(kind, 0.0)) {}
   std::unique_ptr<LowLevel> make(LowLevelKind kind, Real goal_bias) {
-    const LowLevelContext context{problem, decomposition, tree, rng, goal_bias};
-    if (kind == LowLevelKind::kRrt) return std::make_unique<LowLevelRrt>(context);
-    return std::make_unique<LowLevelEst>(context);
+    return make_low_level(kind, {problem, decomposition, tree, rng, goal_bias});
   }
   // A node at rest at (x, y), a child of the root (or the root itself).
   Index add(Real x, Real y) {

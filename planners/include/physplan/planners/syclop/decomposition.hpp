@@ -9,7 +9,7 @@
 
 #include <array>
 #include <cstdint>
-#include <span>
+#include <ranges>
 #include <vector>
 
 #include "physplan/problem.hpp"
@@ -28,11 +28,8 @@ struct DecompositionSettings {
 
 /// Where a state lies: its region, and its coverage cell (0 .. coverage_cells^2 - 1) in it.
 struct Location {
-  /// The region, and the coverage cell in it.
-  ///@{
-  Index region = kNoIndex;
-  int cell = 0;
-  ///@}
+  Index region = kNoIndex;  ///< the region
+  int cell = 0;             ///< the coverage cell in it
 };
 using Point = std::array<Real, 2>;  ///< a point of the decomposed plane
 
@@ -77,7 +74,7 @@ class Decomposition {
   ///@{
   Index column(Index region) const { return region % settings_.grid_columns; }
   Index row(Index region) const { return region / settings_.grid_columns; }
-  Point region_low(Index region) const {  // the region's lower corner
+  Point region_low(Index region) const {
     return {low_[0] + column(region) * region_size_[0], low_[1] + row(region) * region_size_[1]};
   }
   Point region_high(Index region) const {
@@ -87,18 +84,17 @@ class Decomposition {
   ///@}
 
   /// Adjacency, directed (the lead's estimates differ by direction; every adjacency appears once
-  /// each way), as flat arrays: the edges leaving r are first_edge(r) .. first_edge(r + 1) - 1.
+  /// each way): the edges, those leaving a region (consecutive), their ends, the edge from one
+  /// region to another (kNoIndex if they are not adjacent).
   ///@{
   Index edge_count() const { return static_cast<Index>(edge_target_.size()); }
-  Index first_edge(Index region) const { return first_edge_[region]; }
+  auto edges(Index region) const {
+    return std::views::iota(first_edge_[region], first_edge_[region + 1]);
+  }
   Index edge_source(Index edge) const { return edge_source_[edge]; }
   Index edge_target(Index edge) const { return edge_target_[edge]; }
-  std::span<const Index> neighbours(Index region) const {
-    return {edge_target_.data() + first_edge_[region],
-            static_cast<std::size_t>(first_edge_[region + 1] - first_edge_[region])};
-  }
-  Index find_edge(Index from, Index to) const {  // kNoIndex if they are not adjacent
-    for (Index e = first_edge_[from]; e < first_edge_[from + 1]; ++e)
+  Index find_edge(Index from, Index to) const {
+    for (const Index e : edges(from))
       if (edge_target_[e] == to) return e;
     return kNoIndex;
   }

@@ -11,8 +11,7 @@
 ///
 /// sel_ij counts leads, crossed or not (Plaku, Kavraki and Vardi 2010, section IV): a lead followed
 /// without conn growing grows dear (OMPL counts crossings once an edge is crossed, so a crossed
-/// edge of a failing lead never does). Alphas and edge factors are kept up to date as estimates
-/// change, so a lead costs one Dijkstra search.
+/// edge of a failing lead never does).
 #pragma once
 
 #include <span>
@@ -53,8 +52,9 @@ class LeadGraph {
     return free_volume4_[region] / ((1.0 + region_coverage_[region]) * (1.0 + sel * sel));
   }
   Real edge_cost(Index edge) const {
-    return edge_factor_[edge] * alpha_[decomposition_.edge_source(edge)] *
-           alpha_[decomposition_.edge_target(edge)];
+    const Real sel = edge_inclusions_[edge], conn = edge_coverage_[edge];
+    return (1.0 + sel * sel) / (1.0 + conn * conn) * alpha(decomposition_.edge_source(edge)) *
+           alpha(decomposition_.edge_target(edge));
   }
   ///@}
 
@@ -69,8 +69,10 @@ class LeadGraph {
   ///@}
 
  private:
+  Real alpha(Index region) const {
+    return 1.0 / ((1.0 + region_coverage_[region]) * free_volume4_[region]);
+  }
   bool reach(std::vector<bool>& reached, Index i, int cell) const;
-  void update_edge_factor(Index edge);
   void trace_back(Index from, Index to, std::vector<Index>& lead) const;
 
   const Decomposition& decomposition_;
@@ -79,9 +81,6 @@ class LeadGraph {
   std::vector<bool> region_cells_, edge_cells_;  ///< per (region or edge, coverage cell): reached
   std::vector<int> region_coverage_, region_selections_;
   std::vector<int> edge_coverage_, edge_inclusions_;
-  std::vector<Real> alpha_;  ///< per region
-  std::vector<Real>
-      edge_factor_;  ///< per edge: its own part of the cost, (1 + sel^2) / (1 + conn^2)
   /// Search scratch, sized once: Dijkstra's distances and heap, the parents, the DFS's stack.
   std::vector<Real> distance_;
   IndexedHeap heap_;

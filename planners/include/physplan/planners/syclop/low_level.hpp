@@ -36,17 +36,13 @@ struct RegionTree {
 };
 
 /// What a low level works with; all of it outlives the low level.
-struct LowLevelContext {  // what a low level works with; it all outlives the low level
-  /// The problem, the decomposition and the tree the low level selects from.
-  ///@{
-  const Problem& problem;
-  const Decomposition& decomposition;
-  const RegionTree& tree;
-  ///@}
-  Rng& rng;               ///< the planner's: one seed fixes both layers
-  Real goal_bias = 0.05;  ///< see each low level for what it biases
-  /// SyCLoP-RRT's nearest-neighbour structure.
-  NearestKind nearest = NearestKind::kKdTree;
+struct LowLevelContext {
+  const Problem& problem;              ///< the problem planned
+  const Decomposition& decomposition;  ///< its regions
+  const RegionTree& tree;              ///< the tree the low level selects from
+  Rng& rng;                            ///< the planner's: one seed fixes both layers
+  Real goal_bias = 0.05;  ///< RRT: x_rand a goal sample; EST: the region's node nearest the goal
+  NearestKind nearest = NearestKind::kKdTree;  ///< SyCLoP-RRT's nearest-neighbour structure
 };
 
 /// SyCLoP's continuous layer: the choice of the node to expand from a region (step 4a).
@@ -58,42 +54,14 @@ class LowLevel {
   virtual void clear() = 0;                     ///< forgets the index; the owner clears the tree
 };
 
-/// SyCLoP-RRT (LaValle and Kuffner 2001; OMPL's SyclopRRT): the node nearest, in the metric, to
-/// x_rand, a random key with its (x, y) in the region (with probability goal_bias a goal sample).
-class LowLevelRrt final : public LowLevel {
- public:
-  /// Indexes the nodes of `context.tree` for the nearest-node search.
-  explicit LowLevelRrt(const LowLevelContext& context);
-  Index select_node(Index region) override;
-  void node_added(Index node) override;
-  void clear() override { nearest_->clear(); }
-
- private:
-  LowLevelContext context_;
-  std::unique_ptr<NearestNeighbours> nearest_;
-  std::vector<Real> x_rand_, key_;
+/// The low level a Syclop planner uses; a new one derives from LowLevel and joins here and in
+/// make_low_level().
+enum class LowLevelKind {
+  kRrt,  ///< SyCLoP-RRT (LaValle and Kuffner): the node nearest x_rand, a random key in the region
+  kEst,  ///< SyCLoP-EST (Hsu, Latombe and Motwani): an occupied cell, then one of its nodes
 };
 
-/// SyCLoP-EST (Hsu, Latombe and Motwani's density): an occupied coverage cell of the region, then
-/// one of its nodes, each uniformly, so a node's chance is 1 / (occupied cells * nodes in its
-/// cell). With probability goal_bias, the region's node nearest the goal (EST has no sample).
-class LowLevelEst final : public LowLevel {
- public:
-  /// Groups the nodes of `context.tree` by region and coverage cell.
-  explicit LowLevelEst(const LowLevelContext& context);
-  Index select_node(Index region) override;
-  void node_added(Index node) override;
-  void clear() override;
-
- private:
-  LowLevelContext context_;
-  std::vector<std::vector<Index>> cell_nodes_;          ///< per (region, coverage cell): its nodes
-  std::vector<std::vector<std::size_t>> region_cells_;  ///< per region: its occupied cells
-  std::vector<Index> region_best_;                      ///< per region: its node nearest the goal
-};
-
-/// The low level a Syclop planner uses: SyCLoP-RRT or SyCLoP-EST. A new low level derives from
-/// LowLevel and joins here.
-enum class LowLevelKind { kRrt, kEst };
+/// A low level of that kind over `context`, indexing the nodes the tree gains from now on.
+std::unique_ptr<LowLevel> make_low_level(LowLevelKind kind, const LowLevelContext& context);
 
 }  // namespace physplan::syclop
