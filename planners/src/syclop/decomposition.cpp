@@ -92,9 +92,8 @@ Location Decomposition::locate(const Point& p) const {
 
 void Decomposition::build_adjacency() {
   const int columns = settings_.grid_columns, rows = settings_.grid_rows;
-  first_edge_.assign(static_cast<std::size_t>(region_count()) + 1, 0);
   for (Index r = 0; r < region_count(); ++r) {
-    first_edge_[r] = edge_count();
+    first_edge_.push_back(edge_count());
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const int c = column(r) + dc, w = row(r) + dr;
@@ -104,7 +103,7 @@ void Decomposition::build_adjacency() {
       }
     }
   }
-  first_edge_[region_count()] = edge_count();
+  first_edge_.push_back(edge_count());
 }
 
 // Free volume: free_volume_samples Halton points in each region, each written into a copy of the

@@ -12,14 +12,10 @@ LeadGraph::LeadGraph(const Decomposition& decomposition)
       distance_(static_cast<std::size_t>(decomposition.region_count())),
       heap_(distance_, IndexedHeap::Order::kSmallestFirst),
       parent_(distance_.size()) {
-  for (Index r = 0; r < decomposition.region_count(); ++r) {
-    const Real f = decomposition.free_volume(r);
-    free_volume4_.push_back(f * f * f * f);
-  }
+  for (const Real f : decomposition.free_volumes().share) free_volume4_.push_back(f * f * f * f);
   clear();
   heap_.reserve(distance_.size());
-  stack_.reserve(distance_.size());
-  shuffled_.reserve(distance_.size());
+  for (auto* v : {&stack_, &shuffled_}) v->reserve(distance_.size());
 }
 
 // Sizes the estimates the first time; later, assigning to the same size allocates nothing.
@@ -33,22 +29,19 @@ void LeadGraph::clear() {
 }
 
 bool LeadGraph::add_coverage(Index region, int cell) {
-  if (!reach(region_cells_, region, cell)) return false;
-  ++region_coverage_[region];
-  return true;
+  return reach(region_cells_, region_coverage_, region, cell);
 }
 
 bool LeadGraph::add_crossing(Index edge, int cell) {
-  if (!reach(edge_cells_, edge, cell)) return false;
-  ++edge_coverage_[edge];
-  return true;
+  return reach(edge_cells_, edge_coverage_, edge, cell);
 }
 
-// Marks coverage cell `cell` of region or edge `i` as reached; returns whether it was new.
-bool LeadGraph::reach(std::vector<bool>& reached, Index i, int cell) const {
+// Marks coverage cell `cell` of region or edge `i` as reached and counts it, if it was new.
+bool LeadGraph::reach(std::vector<bool>& reached, std::vector<int>& count, Index i, int cell) {
   const std::size_t at = static_cast<std::size_t>(i) * cells_ + static_cast<std::size_t>(cell);
   if (reached[at]) return false;
   reached[at] = true;
+  ++count[i];
   return true;
 }
 
@@ -107,7 +100,6 @@ void LeadGraph::random_lead(Index from, Index to, Rng& rng, std::vector<Index>& 
       found = shuffled_[i] == to;
     }
   }
-  parent_[from] = kNoIndex;
   trace_back(from, to, lead);
 }
 

@@ -59,8 +59,8 @@ class LowLevelRrt final : public LowLevel {
   std::vector<Real> x_rand_, key_;
 };
 
-// SyCLoP-EST: a node's chance is 1 / (occupied cells of the region * nodes in its cell). The goal
-// bias takes the region's node nearest the goal, as EST has no sample to bias.
+// SyCLoP-EST: an occupied cell of the region, then one of its nodes, each uniformly (a node's
+// chance: 1 / (occupied cells * nodes in its cell)); goal bias: the node nearest the goal.
 class LowLevelEst final : public LowLevel {
  public:
   explicit LowLevelEst(const LowLevelContext& context)
@@ -73,7 +73,6 @@ class LowLevelEst final : public LowLevel {
   Index select_node(Index region) override {
     Rng& rng = context_.rng;
     if (rng.uniform01() < context_.goal_bias) return region_best_[region];
-    // Otherwise a sparse spot: an occupied cell uniformly, then one of its nodes uniformly.
     const std::vector<std::size_t>& cells = region_cells_[region];
     const std::vector<Index>& nodes =
         cell_nodes_[cells[static_cast<std::size_t>(rng.uniform_int(0, std::ssize(cells) - 1))]];

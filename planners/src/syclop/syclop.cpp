@@ -7,8 +7,6 @@
 
 namespace physplan {
 
-using syclop::Location;
-
 void SyclopSettings::validate() const {
   check_range("SyclopSettings.goal_bias", goal_bias, 0.0, 1.0);
   check_range("SyclopSettings.prob_shortest_path", prob_shortest_path, 0.0, 1.0);
@@ -23,15 +21,12 @@ void SyclopSettings::validate() const {
 
 // Enough goal samples to find every region a goal disc overlaps, and how often.
 constexpr int kGoalRegionSamples = 16;
-// Step 6's window stops doubling here (2^50 iterations: never, in practice).
-constexpr std::int64_t kLongestRestartWindow = std::int64_t{1} << 50;
 
 Syclop::Syclop(const Problem& problem, syclop::LowLevelKind low_level,
                const SyclopSettings& settings, const syclop::FreeVolume* known)
     : Planner(problem, validated(settings).seed),
       settings_(settings),
       low_level_kind_(low_level),
-      name_(low_level == syclop::LowLevelKind::kRrt ? "syclop-rrt" : "syclop-est"),
       tree_(problem.state_space->dimension(), problem.control_space->dimension(),
             settings.decomposition.grid_columns * settings.decomposition.grid_rows),
       u_(static_cast<std::size_t>(problem.control_space->dimension())),
@@ -101,7 +96,7 @@ StepOutcome Syclop::iterate() {
     drop_tree();
     plant();
     ++syclop_counters_.restarts;
-    restart_window_ = std::min(2 * restart_window_, kLongestRestartWindow);
+    restart_window_ *= 2;  // cannot overflow: the window that ended took as many iterations
   }
   return StepOutcome::kContinue;
 }
@@ -159,12 +154,12 @@ Index Syclop::add_node(Index parent, StateView x, ControlView u, int steps) {
 // Step 4d: coverage from x_new's cell; connection from each region boundary the motion crossed
 // (into `here` from `previous`); x_new's region joins the available ones if on the lead.
 void Syclop::learn_from(Index parent, Index x_new, int steps) {
-  const Location where = tree_.location[x_new];
+  const syclop::Location where = tree_.location[x_new];
   improved_ |= graph_->add_coverage(where.region, where.cell);
   Index previous = tree_.location[parent].region;
   const std::size_t n = x_new_.size();
   for (int j = 0; j < steps; ++j) {
-    const Location here =
+    const syclop::Location here =
         decomposition_->locate(StateView{trajectory_.data() + static_cast<std::size_t>(j) * n, n});
     if (here.region == previous) continue;
     ++syclop_counters_.crossings;
@@ -185,9 +180,7 @@ void Syclop::drop_tree() {
   tree_.clear();
   if (low_level_) low_level_->clear();
   if (graph_) graph_->clear();
-  lead_.clear();
-  available_.clear();
-  goal_regions_.clear();
+  for (auto* regions : {&lead_, &available_, &goal_regions_}) regions->clear();
   best_node_ = kNoIndex;
   selections_left_ = expansions_left_ = 0;
 }

@@ -20,8 +20,7 @@ namespace physplan::syclop {
 struct DecompositionSettings {
   int grid_columns = 10;         ///< regions along the projection's first axis, in [1, 1000]
   int grid_rows = 10;            ///< regions along its second axis, in [1, 1000]
-  int coverage_cells = 12;       ///< coverage cells along each axis of a region, in [1, 64]
-                                 ///< (OMPL: a 128-cell grid over the space, 12.8 a region at 10x10)
+  int coverage_cells = 12;       ///< per region axis, in [1, 64] (OMPL: 128 over the whole space)
   int free_volume_samples = 64;  ///< validity checks per region for its free volume, in [1, 100000]
   void validate() const;         ///< throws naming the field, e.g. "...decomposition.grid_rows"
 };

@@ -40,8 +40,7 @@ class LeadGraph {
   ///@}
   void add_lead(std::span<const Index> lead);  ///< counts each edge's inclusion (sel_ij)
 
-  /// Coverage cov_i: the region's coverage cells holding a node.
-  int coverage(Index region) const { return region_coverage_[region]; }
+  int coverage(Index region) const { return region_coverage_[region]; }          ///< cov_i
   int edge_coverage(Index edge) const { return edge_coverage_[edge]; }           ///< conn_ij
   int edge_lead_inclusions(Index edge) const { return edge_inclusions_[edge]; }  ///< sel_ij
 
@@ -72,7 +71,7 @@ class LeadGraph {
   Real alpha(Index region) const {
     return 1.0 / ((1.0 + region_coverage_[region]) * free_volume4_[region]);
   }
-  bool reach(std::vector<bool>& reached, Index i, int cell) const;
+  bool reach(std::vector<bool>& reached, std::vector<int>& count, Index i, int cell);
   void trace_back(Index from, Index to, std::vector<Index>& lead) const;
 
   const Decomposition& decomposition_;

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// SyCLoP's continuous layer, the tree planner underneath (RRT or EST), as far as the two differ:
-/// which node to expand from the region the high level chose (step 4a of syclop.hpp; the rest of
-/// the expansion is the same for both, and the high level's).
+/// which node to expand from the region the high level chose (syclop.hpp's step 4a).
 #pragma once
 
 #include <memory>
@@ -23,13 +22,11 @@ struct RegionTree {
       : tree(state_dimension, control_dimension), region_nodes(static_cast<std::size_t>(regions)) {}
   /// Adds a node (the root when parent is kNoIndex) lying at `where`, `distance` from the goal.
   Index add(Index parent, StateView x, ControlView u, int steps, Location where, Real distance);
-  /// Removes every node.
-  void clear();
+  void clear();  ///< removes every node
   /// Nodes in a region.
   Index region_size(Index region) const { return static_cast<Index>(region_nodes[region].size()); }
 
-  /// The nodes.
-  Tree tree;
+  Tree tree;                                     ///< the nodes
   std::vector<Location> location;                ///< per node
   std::vector<Real> goal_distance;               ///< per node
   std::vector<std::vector<Index>> region_nodes;  ///< per region: the nodes in it

@@ -15,8 +15,7 @@
 ///      3. num_region_expansions times: select an available region, by weight.
 ///         4. num_tree_expansions times: (a) the low level selects a node there, (b) a random
 ///            control for a random duration, (c) x_new kept if it lasted, (d) its cell and the
-///            boundaries it crossed update the estimates, a lead region reached becomes
-///            available. Stop at the goal.
+///            crossings update the estimates, a lead region reached is available. Stop at the goal.
 ///         5. Then, if no estimate improved: with probability prob_abandon_lead_early, to 1.
 ///   6. Restart (ours): after restart_after iterations without nearing the goal, from 0 again.
 /// Deviations from the paper and OMPL's Syclop: free volume from deterministic checks, once per
@@ -29,7 +28,6 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <string>
 #include <vector>
 
 #include "physplan/planner.hpp"
@@ -72,13 +70,12 @@ class Syclop final : public Planner {
   /// clear(), or here from `known`, free volume measured for this problem (see registry.hpp).
   Syclop(const Problem& problem, syclop::LowLevelKind low_level,
          const SyclopSettings& settings = {}, const syclop::FreeVolume* known = nullptr);
-  std::string_view name() const override { return name_; }
+  std::string_view name() const override {
+    return low_level_kind_ == syclop::LowLevelKind::kRrt ? "syclop-rrt" : "syclop-est";
+  }
 
-  /// The settings and SyCLoP's own counters.
-  ///@{
-  const SyclopSettings& settings() const { return settings_; }
-  const SyclopCounters& syclop_counters() const { return syclop_counters_; }
-  ///@}
+  const SyclopSettings& settings() const { return settings_; }                ///< as given
+  const SyclopCounters& syclop_counters() const { return syclop_counters_; }  ///< SyCLoP's own
 
   /// What the tutorials draw; the decomposition and the lead graph exist from the first step().
   ///@{
@@ -87,18 +84,12 @@ class Syclop final : public Planner {
   }
   const syclop::LeadGraph* lead_graph() const { return graph_ ? &*graph_ : nullptr; }
   ///@}
-  /// The tree with each node's region, coverage cell and goal distance, and the tree alone.
-  ///@{
-  const syclop::RegionTree& region_tree() const { return tree_; }
-  const Tree& tree() const { return tree_.tree; }
-  ///@}
+  const syclop::RegionTree& region_tree() const { return tree_; }  ///< with regions and cells
+  const Tree& tree() const { return tree_.tree; }                  ///< the tree alone
   const Tree* exploration_tree() const override { return &tree_.tree; }
-  /// The current lead, its available regions, and the goal regions (one entry per goal sample).
-  ///@{
-  std::span<const Index> lead() const { return lead_; }
-  std::span<const Index> available_regions() const { return available_; }
-  std::span<const Index> goal_regions() const { return goal_regions_; }
-  ///@}
+  std::span<const Index> lead() const { return lead_; }  ///< the lead followed now
+  std::span<const Index> available_regions() const { return available_; }  ///< the lead's, step 2
+  std::span<const Index> goal_regions() const { return goal_regions_; }    ///< one per goal sample
 
  protected:
   void setup() override;
@@ -117,15 +108,13 @@ class Syclop final : public Planner {
 
   SyclopSettings settings_;
   syclop::LowLevelKind low_level_kind_;
-  std::string name_;
   std::optional<syclop::Decomposition> decomposition_;
   std::optional<syclop::LeadGraph> graph_;
   syclop::RegionTree tree_;
   std::unique_ptr<syclop::LowLevel> low_level_;
 
   // Where the loops stand: steps 1-2 are due when no selection is left, step 3 when no expansion.
-  int selections_left_ = 0;
-  int expansions_left_ = 0;
+  int selections_left_ = 0, expansions_left_ = 0;
   Index region_ = kNoIndex;            ///< the region being expanded
   bool improved_ = false;              ///< did its expansions improve an estimate? (step 5)
   std::int64_t without_progress_ = 0;  ///< step 6: iterations since a node came nearer the goal
