@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The runner's configuration (runner.hpp): the jobs of a configuration, scenes found by name,
-// and the checks of a configuration before any work.
+// the checks of a configuration before any work, and of a saved one against it (resume, merge).
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "physplan/bench/runner.hpp"
 #include "physplan/cost.hpp"
@@ -147,6 +151,68 @@ void validate(const Config& c) {
   }
   check(std::isfinite(c.kill_margin) && c.kill_margin >= 0.0,
         "kill_margin: expected a non-negative number of seconds");
+}
+
+void check_same_experiment(const Config& saved, const Config& now, const std::string& where,
+                           bool resume) {
+  const auto differs = [&](const std::string& what) {
+    throw std::invalid_argument(where + " was written with " + what +
+                                "; run with the same settings, or choose another --out");
+  };
+  // Plugins first (without one, its planners and rules are missing too), by content: a shard
+  // may load the same build from another path.
+  const auto loads = [](const Config& c, const PluginRef& p) {
+    return std::any_of(c.plugins.begin(), c.plugins.end(),
+                       [&](const PluginRef& q) { return q.hash == p.hash; });
+  };
+  for (const PluginRef& p : saved.plugins)
+    if (!loads(now, p))
+      differs("--plugin " + p.file + " (content hash " + p.hash +
+              "), which is not loaded now: add the same --plugin (a planner or rule of it would "
+              "be missing, or another build of it would plan differently)");
+  for (const PluginRef& p : now.plugins)
+    if (!loads(saved, p)) differs("no --plugin " + p.file + " (content hash " + p.hash + ")");
+  std::vector<std::string> a, b;
+  for (const SceneRef& s : saved.scenes) a.push_back(s.name);
+  for (const SceneRef& s : now.scenes) b.push_back(s.name);
+  if (a != b) differs("other --scenes");
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (saved.scenes[i].hash != now.scenes[i].hash)
+      differs("another content of scene '" + a[i] + "' (" + now.scenes[i].file + ": content hash " +
+              saved.scenes[i].hash + " then, " + now.scenes[i].hash + " now)");
+  if (saved.planners != now.planners) differs("other --planners");
+  for (const auto* m : {&saved.planner_settings, &now.planner_settings})
+    for (const auto& [key, value] : *m) {
+      const auto then = saved.planner_settings.find(key);
+      const auto here = now.planner_settings.find(key);
+      const auto text = [&](auto it, const auto& map) {
+        return it == map.end() ? std::string("(not set)") : it->second;
+      };
+      if (then == saved.planner_settings.end() || here == now.planner_settings.end() ||
+          then->second != here->second)
+        differs("another planner setting " + key + " (" + text(then, saved.planner_settings) +
+                " then, " + text(here, now.planner_settings) + " now)");
+    }
+  if (saved.objective != now.objective)
+    differs("another --objective (" + saved.objective + " then, " + now.objective + " now)");
+  if (saved.time_limit != now.time_limit) differs("another --time-limit");
+  if (saved.seed != now.seed) differs("another --seed");
+  if (saved.rules != now.rules) differs("another --no-rules setting");
+  const auto joined = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& n : names) text += (text.empty() ? "" : ",") + n;
+    return text;
+  };
+  if (saved.rule_names != now.rule_names)
+    differs("other --rules (" + joined(saved.rule_names) + " then, " + joined(now.rule_names) +
+            " now)");
+  const auto robustness = [](const Config& c) { return to_json(c).at("robustness"); };
+  if (robustness(saved) != robustness(now))
+    differs("another --robustness or --perturb (" + robustness(saved).dump() + " then, " +
+            robustness(now).dump() + " now)");
+  if (resume && (saved.shard_index != now.shard_index || saved.shard_count != now.shard_count))
+    differs("another --shard (" + std::to_string(saved.shard_index) + "/" +
+            std::to_string(saved.shard_count) + ")");
 }
 
 }  // namespace physplan::bench

@@ -98,5 +98,11 @@ void merge_results(const std::vector<std::string>& dirs, const std::string& out_
 
 /// Checks the configuration before any work starts; throws std::invalid_argument naming the flag.
 void validate(const Config& config);
+/// Refuses (std::invalid_argument, starting with `where`) a folder whose saved configuration
+/// differs from `now` in what decides its records: plugins (by content), scenes (by content),
+/// planners and their settings, objective, time limit, seed, rules, robustness; with `resume`,
+/// the shard too (merge joins different shards, and may see more runs in one folder).
+void check_same_experiment(const Config& saved, const Config& now, const std::string& where,
+                           bool resume);
 
 }  // namespace physplan::bench
