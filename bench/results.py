@@ -155,6 +155,11 @@ def paper_tables(records, runs):
                      "median power": median([r["power"] for r in ok]),
                      "median smoothness": median([r["smoothness"] for r in ok])}
     table = "\n".join(out)
+    checked = sum(r.get("robustness_seconds") or 0.0 for r in records)
+    total = sum(r["wall_seconds"] for r in records)
+    if checked > 0 and total > 0:
+        table += (f"\n\nThe robustness check (every solved run replayed in perturbed worlds) took "
+                  f"{checked:.1f} s of the runs' {total:.1f} s ({checked / total:.0%}).")
 
     out = ["| planner | success | median time | median action [N s mm] | "
            "median power [N mm/s] | median smoothness [mm²/s⁵] |", "|---|---|---|---|---|---|"]
