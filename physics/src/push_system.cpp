@@ -72,6 +72,7 @@ PushPropagator::PushPropagator(const Scene& scene, const StateSpace& space)
   for (const BodySpec& body : scene.bodies) is_fixed_.push_back(body.movable() ? 0 : 1);
   for (std::vector<Real>& x : scratch_)
     x.resize(static_cast<std::size_t>(world_.state_dimension()));
+  out_of_bounds_.assign(static_cast<std::size_t>(world_.slot_count()), 0);
 }
 
 bool PushPropagator::robot_touches_fixed() const {
@@ -88,13 +89,15 @@ bool PushPropagator::is_valid(StateView x) {
   return validator_ == nullptr || validator_->is_state_valid(x, world_.contacts());
 }
 
-bool PushPropagator::slots_within_bounds(StateView x, std::span<const int> slots) const {
-  for (int slot : slots)
-    for (int k = kBodyStateSize * slot, end = k + kBodyStateSize; k < end; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      if (!(x[i] >= space_.low(k) && x[i] <= space_.high(k))) return false;  // NaN is out
-    }
-  return true;
+void PushPropagator::check_bounds(StateView x, int slot) {
+  bool in = true;
+  for (int k = kBodyStateSize * slot, end = k + kBodyStateSize; k < end && in; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    in = x[i] >= space_.low(k) && x[i] <= space_.high(k);  // NaN is out
+  }
+  char& out = out_of_bounds_[static_cast<std::size_t>(slot)];
+  out_count_ += (in ? 0 : 1) - out;
+  out = in ? 0 : 1;
 }
 
 int PushPropagator::propagate_while_valid(StateView from, ControlView u, int steps,
@@ -102,17 +105,27 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
                                           const Deadline& deadline) {
   const std::size_t dim = scratch_[0].size();
   const int substeps = world_.substeps();
+  // Which slots of the world are out of bounds is known from the last propagation when nothing
+  // but this write has touched the world since: then only the slots written can have changed.
+  const bool bounds_known = trajectory.empty() && bounds_version_ == world_.version();
   world_.write_state(from);
   last_stop_ = StopReason::kNone;
+  bounds_version_ = kUnknownVersion;  // until the end of a propagation that kept them
   // Without a trajectory the states after each step go to two scratch states taking turns, each
   // a full copy of the world's: both start as the state just written (as the world holds it),
   // and a step reads back only the slots that moved in it or in the step before (the slots
-  // whose numbers the scratch state taking its turn lacks), and checks the bounds of those.
-  bool all_in_bounds = true;  // of the state as written, when only moved slots are checked
+  // whose numbers the scratch state taking its turn lacks). The bounds are kept per slot
+  // (out_of_bounds_): looked at again for the slots written, and after each step for those
+  // moved; the state is in bounds when no slot is out.
+  bool bounds_kept = trajectory.empty();
   if (trajectory.empty()) {
     world_.read_state(scratch_[0]);
     scratch_[1] = scratch_[0];
-    all_in_bounds = space_.within_bounds(scratch_[0]);
+    if (bounds_known) {
+      for (int slot : world_.written_slots()) check_bounds(scratch_[0], slot);
+    } else {
+      for (int slot = 0; slot < world_.slot_count(); ++slot) check_bounds(scratch_[0], slot);
+    }
     for (std::vector<int>& moved : moved_) moved.clear();
   }
   StateView before = from;  // the last valid state
@@ -143,12 +156,14 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
     MutableStateView after = trajectory.empty()
                                  ? MutableStateView(scratch_[static_cast<std::size_t>(j % 2)])
                                  : trajectory.subspan(static_cast<std::size_t>(j - 1) * dim, dim);
+    if (last_stop_ != StopReason::kNone) bounds_kept = false;  // moved slots not looked at
     if (last_stop_ == StopReason::kNone) {
       bool in_bounds = false;
       if (trajectory.empty()) {
         world_.read_slots(moved_[0], after);
         world_.read_slots(moved_[1], after);
-        in_bounds = all_in_bounds && slots_within_bounds(after, moved);
+        for (int slot : moved) check_bounds(after, slot);
+        in_bounds = out_count_ == 0;
       } else {
         world_.read_state(after);
         in_bounds = space_.within_bounds(after);
@@ -167,6 +182,7 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
     before = after;
   }
   std::copy(before.begin(), before.end(), to.begin());  // the last valid state
+  if (bounds_kept) bounds_version_ = world_.version();
   return valid;
 }
 

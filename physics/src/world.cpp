@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <iterator>
 #include <mutex>
@@ -172,7 +173,8 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   for (std::size_t i = 0; i < movable_bodies().size(); ++i)
     slot_of_scene_body_[static_cast<std::size_t>(movable_bodies()[i])] = static_cast<int>(i + 1);
   const std::size_t slots = bodies_.size();
-  parked_.assign(slots * kBodyStateSize, 0.0);
+  held_.assign(slots * kBodyStateSize, 0.0);
+  held_writable_.assign(slots, 0);  // nothing held yet: the first write writes every slot
   reorder_from_ = slot_count();   // in order
   cap_corners_.assign(slots, 0);  // the robot never rests
   for (std::size_t i = 0; i < movable_bodies().size(); ++i)
@@ -234,17 +236,27 @@ void World::set_canonical_quaternion(dBodyID body, const dReal* q) {
 }
 
 bool World::holds(int slot, const Real* s) const {
-  // The bits, not the values (-0.0 != 0.0, and a NaN never equals itself).
-  // NOLINTBEGIN(bugprone-suspicious-memory-comparison)
+  // The bits, not the values (-0.0 != 0.0, and a NaN never equals itself): the 13 words xor-ed
+  // and or-ed together, no branch and no call into ODE (the world's own copy, held_).
+  const Real* h = &held_[kBodyStateSize * static_cast<std::size_t>(slot)];
+  std::uint64_t differ = 0;
+  for (int k = 0; k < kBodyStateSize; ++k) {
+    std::uint64_t a = 0, b = 0;
+    std::memcpy(&a, s + k, sizeof(a));
+    std::memcpy(&b, h + k, sizeof(b));
+    differ |= a ^ b;
+  }
+  return differ == 0;
+}
+
+void World::hold(int slot) {
+  // The live body's numbers, as ODE holds them, into the world's copy.
   const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
-  if (b == nullptr)
-    return std::memcmp(s, &parked_[kBodyStateSize * static_cast<std::size_t>(slot)],
-                       kBodyStateSize * sizeof(Real)) == 0;
-  return std::memcmp(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real)) == 0 &&
-         std::memcmp(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real)) == 0 &&
-         std::memcmp(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real)) == 0 &&
-         std::memcmp(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real)) == 0;
-  // NOLINTEND(bugprone-suspicious-memory-comparison)
+  Real* h = &held_[kBodyStateSize * static_cast<std::size_t>(slot)];
+  std::memcpy(h + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
+  std::memcpy(h + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
+  std::memcpy(h + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
+  std::memcpy(h + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
 }
 
 void World::write_state(StateView x) {
@@ -252,10 +264,14 @@ void World::write_state(StateView x) {
   // continuing from the node it just produced changes few). A slot left alone is exactly as a
   // write would leave it: its numbers, zero forces (ODE clears them after each step, and step()
   // adds none to a body it refuses), and its pose in the broad phase.
+  // The comparison is with the world's copy of its numbers (held_): a slot holding x's numbers,
+  // and writable ones, is skipped before anything else is looked at.
+  ++version_;
   written_degenerate_ = false;
   written_.clear();
   for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
     const Real* s = x.data() + kBodyStateSize * slot;
+    if (held_writable_[slot] != 0 && holds(static_cast<int>(slot), s)) continue;
     if (!is_writable(s)) {  // at rest at the origin: harmless to ODE and FCL, never stepped
       static constexpr Real kAtRest[kBodyStateSize] = {0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
       s = kAtRest;
@@ -270,6 +286,8 @@ void World::write_state(StateView x) {
     dBodySetAngularVel(b, s[kAngVel], s[kAngVel + 1], s[kAngVel + 2]);
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
+    hold(static_cast<int>(slot));
+    held_writable_[slot] = 1;  // is_writable(s), or at rest; canonical
     frozen_[slot] = 0;
     resting_[slot] = 0;
     written_.push_back(static_cast<int>(slot));
@@ -284,21 +302,12 @@ void World::write_state(StateView x) {
 }
 
 void World::read_body(int slot, Real* s) const {
-  const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
-  if (b == nullptr) {
-    std::memcpy(s, &parked_[kBodyStateSize * static_cast<std::size_t>(slot)],
-                kBodyStateSize * sizeof(Real));
-    return;
-  }
-  std::memcpy(s + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
-  std::memcpy(s + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
-  std::memcpy(s + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
-  std::memcpy(s + kAngVel, dBodyGetAngularVel(b), 3 * sizeof(Real));
+  std::memcpy(s, &held_[kBodyStateSize * static_cast<std::size_t>(slot)],
+              kBodyStateSize * sizeof(Real));
 }
 
 void World::read_state(MutableStateView x) const {
-  for (int slot = 0; slot < slot_count(); ++slot)
-    read_body(slot, x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot);
+  std::copy(held_.begin(), held_.end(), x.begin());
 }
 
 void World::read_slots(std::span<const int> slots, MutableStateView x) const {
@@ -310,8 +319,7 @@ void World::park(int slot) {
   // Its 13 numbers (velocities exactly zero) kept here; the ODE body destroyed, which leaves the
   // others in ODE's list in their order.
   const auto s = static_cast<std::size_t>(slot);
-  Real* kept = &parked_[kBodyStateSize * s];
-  read_body(slot, kept);
+  Real* kept = &held_[kBodyStateSize * s];
   std::fill(kept + kLinVel, kept + kBodyStateSize, 0.0);
   dBodyDestroy(bodies_[s]);
   bodies_[s] = nullptr;
@@ -328,7 +336,7 @@ void World::create_body(int slot, const Real* s) {
 }
 
 void World::unpark(int slot) {
-  create_body(slot, &parked_[kBodyStateSize * static_cast<std::size_t>(slot)]);
+  create_body(slot, &held_[kBodyStateSize * static_cast<std::size_t>(slot)]);
   reorder_from_ = std::min(reorder_from_, slot);
 }
 
@@ -337,13 +345,11 @@ void World::reorder_bodies() {
   // lowest of them on is made again, in ascending slot order, behind which the others stay as
   // they were (descending). The same numbers, zero forces (nothing has added any yet this step).
   if (reorder_from_ >= slot_count()) return;
-  std::array<Real, kBodyStateSize> s{};
   for (int slot = reorder_from_; slot < slot_count(); ++slot) {
     dBodyID& b = bodies_[static_cast<std::size_t>(slot)];
     if (b == nullptr) continue;
-    read_body(slot, s.data());
     dBodyDestroy(b);
-    create_body(slot, s.data());
+    create_body(slot, &held_[kBodyStateSize * static_cast<std::size_t>(slot)]);
   }
   reorder_from_ = slot_count();
 }
@@ -515,6 +521,7 @@ bool World::is_still(int slot, std::size_t floor_contacts) const {
 
 StepResult World::step(Real fx, Real fy) {
   const WorldSpec& w = scene_.world;
+  ++version_;
   moved_.clear();
   // Step 0: nothing ODE would abort on (see world.hpp, trap 3): the step is refused instead.
   if (degenerate_ || !std::isfinite(fx + fy)) return StepResult::kRefused;
@@ -571,6 +578,9 @@ StepResult World::step(Real fx, Real fy) {
   for (int slot : awake_) {
     dBodyID b = bodies_[static_cast<std::size_t>(slot)];
     set_canonical_quaternion(b, dBodyGetQuaternion(b));
+    hold(slot);
+    held_writable_[static_cast<std::size_t>(slot)] =
+        is_writable(&held_[kBodyStateSize * static_cast<std::size_t>(slot)]) ? 1 : 0;
     moved_.push_back(slot);
   }
   stepped_.assign(awake_.begin(), awake_.end());
@@ -588,7 +598,7 @@ Real World::energy() const {
     const dMass& m = masses_[static_cast<std::size_t>(slot)];
     if (b == nullptr) {  // parked: at rest
       e -= m.mass * g.dot(Eigen::Map<const Eigen::Vector3d>(
-                        &parked_[kBodyStateSize * static_cast<std::size_t>(slot)]));
+                        &held_[kBodyStateSize * static_cast<std::size_t>(slot)]));
       continue;
     }
     const Eigen::Map<const Eigen::Vector3d> v(dBodyGetLinearVel(b));

@@ -446,3 +446,99 @@ TEST(Sleep, WritingOnlyWhatChangedEqualsWritingEverything) {
   }
   EXPECT_GT(continued, 20);
 }
+
+TEST(Sleep, TheWorldsCopyOfItsNumbersIsOdes) {
+  // The world keeps a copy of every body's numbers (what read_state returns and write_state
+  // compares with): after each write and each step, a live body's copy is ODE's, bit for bit;
+  // a write writes exactly the slots whose numbers differed; version() counts writes and steps.
+  const pp::Scene scene = pp::load_scene(kScenes + "/clutter/clutter-20.yaml");
+  pp::PushSystem system(scene);
+  const std::vector<std::vector<Real>> nodes = random_nodes(system, kSeed + 3, 30);
+  pp::World& w = system.world();
+  const std::size_t dim = system.start().size();
+  std::vector<Real> held(dim), before(dim);
+  auto expect_copy_is_odes = [&](int at) {
+    w.read_state(held);
+    for (int s = 0; s < w.slot_count(); ++s) {
+      const dBodyID b = w.ode_body(s);
+      if (b == nullptr) continue;
+      const Real* h = &held[static_cast<std::size_t>(s * kDim)];
+      EXPECT_TRUE(same_bits(h + pp::kPos, dBodyGetPosition(b), 3) &&
+                  same_bits(h + pp::kQuat, dBodyGetQuaternion(b), 4) &&
+                  same_bits(h + pp::kLinVel, dBodyGetLinearVel(b), 3) &&
+                  same_bits(h + pp::kAngVel, dBodyGetAngularVel(b), 3))
+          << "at " << at << " slot " << s;
+    }
+  };
+  int written = 0;
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    w.read_state(before);
+    const std::uint64_t version = w.version();
+    w.write_state(nodes[n]);
+    EXPECT_EQ(w.version(), version + 1);
+    std::vector<int> differed;
+    for (int s = 0; s < w.slot_count(); ++s)
+      if (!same_bits(&before[static_cast<std::size_t>(s * kDim)],
+                     &nodes[n][static_cast<std::size_t>(s * kDim)], kDim))
+        differed.push_back(s);
+    const std::span<const int> wrote = w.written_slots();
+    EXPECT_EQ(std::vector<int>(wrote.begin(), wrote.end()), differed) << "node " << n;
+    written += static_cast<int>(differed.size());
+    expect_copy_is_odes(static_cast<int>(n));
+    for (int i = 0; i < 10; ++i) {
+      ASSERT_EQ(w.step(3.0, -2.0), pp::StepResult::kOk);
+      EXPECT_EQ(w.version(), version + 2 + static_cast<std::uint64_t>(i));
+      expect_copy_is_odes(static_cast<int>(n));
+    }
+  }
+  EXPECT_GT(written, 0);
+}
+
+TEST(Sleep, BoundsKeptPerSlotEqualAFullCheck) {
+  // The push propagator keeps, per slot, whether the world's numbers are in bounds, and after a
+  // write looks again only at the slots written (when nothing else touched the world since its
+  // last propagation). Against a propagator whose world is written by hand before each
+  // propagation (it then checks every slot): the same steps, stops and end states, for states
+  // with a body out of bounds now and then, propagations with a trajectory (which check whole
+  // states), and writes by hand in between.
+  const pp::Scene scene = pp::load_scene(kScenes + "/clutter/clutter-20.yaml");
+  pp::PushSystem kept(scene), full(scene);
+  physplan::Rng rng(kSeed + 4);
+  const physplan::Problem problem = kept.problem();
+  const std::size_t dim = kept.start().size();
+  std::vector<std::vector<Real>> nodes = {kept.start()};
+  std::vector<Real> u(2), to(dim), to_full(dim);
+  int out_of_bounds = 0;
+  for (int i = 0; i < 80; ++i) {
+    std::vector<Real> from = rng.uniform01() < 0.5 ? nodes.back()
+                                                    : nodes[rng.uniform_int(0, nodes.size() - 1)];
+    if (rng.uniform01() < 0.2) {  // a movable body (not the robot) moved out of the bounds
+      const std::size_t slot = rng.uniform_int(1, dim / kDim - 1);
+      from[slot * kDim + pp::kPos] = scene.bounds.x[1] + 50.0;
+    }
+    if (rng.uniform01() < 0.1) kept.world().write_state(nodes.front());  // by hand
+    problem.control_space->sample_uniform(rng, u);
+    const int steps = static_cast<int>(rng.uniform_int(5, 30));
+    std::vector<Real> trajectory;
+    if (rng.uniform01() < 0.2) trajectory.resize(static_cast<std::size_t>(steps) * dim);
+    full.world().write_state(nodes.front());  // unknown to the propagator: it checks every slot
+    const int k = kept.propagator().propagate_while_valid(from, u, steps, to, trajectory);
+    ASSERT_EQ(full.propagator().propagate_while_valid(from, u, steps, to_full), k) << i;
+    EXPECT_EQ(kept.propagator().last_stop_reason(), full.propagator().last_stop_reason()) << i;
+    EXPECT_TRUE(same_bits(to.data(), to_full.data(), dim)) << "propagation " << i;
+    if (kept.propagator().last_stop_reason() == pp::StopReason::kOutOfBounds) ++out_of_bounds;
+    if (k > 0 && kept.state_space().within_bounds(to)) nodes.push_back(to);
+  }
+  EXPECT_GT(out_of_bounds, 5);
+  // A propagation stopped out of bounds, the world then written by hand to the start, then a
+  // propagation from the start: no slot is written by it (the world holds the start), and none
+  // is out of bounds (the by-hand write is seen: every slot is looked at again).
+  std::vector<Real> out = kept.start();
+  out[kDim + pp::kPos] = scene.bounds.x[1] + 50.0;
+  const std::vector<Real> push = {5.0, 0.0};
+  EXPECT_EQ(kept.propagator().propagate_while_valid(out, push, 10, to), 0);
+  EXPECT_EQ(kept.propagator().last_stop_reason(), pp::StopReason::kOutOfBounds);
+  kept.world().write_state(kept.start());
+  EXPECT_EQ(kept.propagator().propagate_while_valid(kept.start(), push, 10, to), 10);
+  EXPECT_TRUE(kept.world().written_slots().empty());
+}

@@ -106,7 +106,7 @@ class PushPropagator final : public Propagator {
 
  private:
   bool robot_touches_fixed() const;
-  bool slots_within_bounds(StateView x, std::span<const int> slots) const;
+  void check_bounds(StateView x, int slot);  ///< out_of_bounds_ of slot, from its numbers in x
 
   World world_;
   const StateSpace& space_;
@@ -115,6 +115,12 @@ class PushPropagator final : public Propagator {
   std::vector<char> is_fixed_;                ///< per scene body
   std::array<std::vector<Real>, 2> scratch_;  ///< states after a step, taking turns (no trajectory)
   std::array<std::vector<int>, 2> moved_;     ///< the slots each scratch state's step moved
+  /// Per slot, whether the world's numbers are out of the bounds, how many are, and the world's
+  /// version() they were last kept at (the end of the last propagation that kept them).
+  std::vector<char> out_of_bounds_;
+  int out_count_ = 0;
+  static constexpr std::uint64_t kUnknownVersion = ~std::uint64_t{0};
+  std::uint64_t bounds_version_ = kUnknownVersion;
   StopReason last_stop_ = StopReason::kNone;
   std::array<std::int64_t, kCountedStopReasons> stops_{};
 };

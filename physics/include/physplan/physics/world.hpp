@@ -42,6 +42,7 @@
 ///      what happened (StepResult).
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -160,6 +161,12 @@ class World {
   std::span<const int> moved_slots() const { return moved_; }
   /// The slots awake at the current configuration, ascending: those the next step integrates.
   std::span<const int> awake_slots() const { return awake_; }
+  /// The slots whose numbers the last write_state() wrote (they differed), ascending.
+  std::span<const int> written_slots() const { return written_; }
+  /// Counts the write_state() and step() calls so far: a user who has seen the world at version
+  /// v and sees it at v + 1 after a write_state (or step) knows that only written_slots() (or
+  /// moved_slots()) may hold other numbers (the push propagator keeps its bounds so).
+  std::uint64_t version() const { return version_; }
 
   /// Kinetic plus potential energy of every movable body (J in the scene's units).
   Real energy() const;
@@ -174,7 +181,8 @@ class World {
   /// since.
   bool was_resting(int slot) const { return frozen_[static_cast<std::size_t>(slot)] != 0; }
 
-  /// ODE's world and the ODE body of a slot, for tests and tutorials that use ODE directly. A
+  /// ODE's world and the ODE body of a slot, for tests and tutorials that read ODE directly
+  /// (to change a body, write a state: the world keeps a copy of every body's numbers). A
   /// frozen slot (was_resting()) has no ODE body: null. A body is made again (a new dBodyID, the
   /// same numbers) when it wakes or is written, and those after it in slot order are made again
   /// before the next step, so that ODE lists its bodies in descending slot order, as it did when
@@ -196,9 +204,10 @@ class World {
   /// other contacts).
   bool is_still(int slot, std::size_t floor_contacts) const;
   bool holds(int slot, const Real* s) const;  ///< the slot's 13 numbers are s's, bit for bit
-  void read_body(int slot, Real* s) const;    ///< the slot's 13 numbers, ODE's or parked
-  void park(int slot);    ///< frozen: its numbers kept in parked_, its ODE body destroyed
-  void unpark(int slot);  ///< woken or written: its ODE body made again, from parked_
+  void hold(int slot);                        ///< a live slot's numbers from ODE into held_
+  void read_body(int slot, Real* s) const;    ///< the slot's 13 numbers (held_)
+  void park(int slot);    ///< frozen: its numbers kept in held_, its ODE body destroyed
+  void unpark(int slot);  ///< woken or written: its ODE body made again, from held_
   void create_body(int slot, const Real* s);  ///< a new ODE body for the slot, holding s
   void reorder_bodies();  ///< ODE's list in descending slot order again (see ode_body())
   Real friction(int a, int b) const;
@@ -211,7 +220,12 @@ class World {
   dJointGroupID contact_group_ = nullptr;
   std::vector<dBodyID> bodies_;          ///< per slot; null while frozen (see ode_body())
   std::vector<dMass> masses_;            ///< per slot
-  std::vector<Real> parked_;             ///< 13 numbers per slot: a frozen slot's
+  /// 13 numbers per slot: the world's copy of every body's numbers, ODE's for a live body (kept
+  /// up to date at each write and step: ODE changes no other body) and the only copy of a frozen
+  /// one's; and per slot whether they are writable (finite; see write_state()).
+  std::vector<Real> held_;
+  std::vector<char> held_writable_;
+  std::uint64_t version_ = 0;            ///< see version()
   int reorder_from_ = 0;                 ///< the lowest slot made again since the last step
   std::vector<int> slot_of_scene_body_;  ///< per scene body; -1 for fixed ones
   /// Sleeping (see step()), per slot: rests at the current configuration; frozen (parked: out of
