@@ -9,8 +9,8 @@
 #include <array>
 #include <cmath>
 #include <cstdarg>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <iterator>
 #include <mutex>
@@ -175,8 +175,8 @@ World::World(const Scene& scene) : scene_(scene), contacts_gen_(scene_) {
   const std::size_t slots = bodies_.size();
   held_.assign(slots * kBodyStateSize, 0.0);
   held_writable_.assign(slots, 0);  // nothing held yet: the first write writes every slot
-  reorder_from_ = slot_count();   // in order
-  cap_corners_.assign(slots, 0);  // the robot never rests
+  reorder_from_ = slot_count();     // in order
+  cap_corners_.assign(slots, 0);    // the robot never rests
   for (std::size_t i = 0; i < movable_bodies().size(); ++i)
     cap_corners_[i + 1] = static_cast<int>(
         scene_.bodies[static_cast<std::size_t>(movable_bodies()[i])].polygon.size());

@@ -510,8 +510,8 @@ TEST(Sleep, BoundsKeptPerSlotEqualAFullCheck) {
   std::vector<Real> u(2), to(dim), to_full(dim);
   int out_of_bounds = 0;
   for (int i = 0; i < 80; ++i) {
-    std::vector<Real> from = rng.uniform01() < 0.5 ? nodes.back()
-                                                    : nodes[rng.uniform_int(0, nodes.size() - 1)];
+    std::vector<Real> from =
+        rng.uniform01() < 0.5 ? nodes.back() : nodes[rng.uniform_int(0, nodes.size() - 1)];
     if (rng.uniform01() < 0.2) {  // a movable body (not the robot) moved out of the bounds
       const std::size_t slot = rng.uniform_int(1, dim / kDim - 1);
       from[slot * kDim + pp::kPos] = scene.bounds.x[1] + 50.0;

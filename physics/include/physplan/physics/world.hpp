@@ -218,8 +218,8 @@ class World {
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;  ///< this world's own (see the constructor)
   dJointGroupID contact_group_ = nullptr;
-  std::vector<dBodyID> bodies_;          ///< per slot; null while frozen (see ode_body())
-  std::vector<dMass> masses_;            ///< per slot
+  std::vector<dBodyID> bodies_;  ///< per slot; null while frozen (see ode_body())
+  std::vector<dMass> masses_;    ///< per slot
   /// 13 numbers per slot: the world's copy of every body's numbers, ODE's for a live body (kept
   /// up to date at each write and step: ODE changes no other body) and the only copy of a frozen
   /// one's; and per slot whether they are writable (finite; see write_state()).
