@@ -105,35 +105,43 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
                                           const Deadline& deadline) {
   const std::size_t dim = scratch_[0].size();
   const int substeps = world_.substeps();
-  // Which slots of the world are out of bounds is known from the last propagation when nothing
-  // but this write has touched the world since: then only the slots written can have changed.
-  const bool bounds_known = trajectory.empty() && bounds_version_ == world_.version();
+  // What the scratch states lack and which slots of the world are out of bounds are known from
+  // the last propagation when nothing but this write has touched the world since: then only the
+  // slots written can have changed.
+  const bool known = trajectory.empty() && kept_version_ == world_.version();
   world_.write_state(from);
   last_stop_ = StopReason::kNone;
-  bounds_version_ = kUnknownVersion;  // until the end of a propagation that kept them
+  kept_version_ = kUnknownVersion;  // until the end of a propagation that kept them
   // Without a trajectory the states after each step go to two scratch states taking turns, each
   // a full copy of the world's: both start as the state just written (as the world holds it),
   // and a step reads back only the slots that moved in it or in the step before (the slots
-  // whose numbers the scratch state taking its turn lacks). The bounds are kept per slot
-  // (out_of_bounds_): looked at again for the slots written, and after each step for those
-  // moved; the state is in bounds when no slot is out.
-  bool bounds_kept = trajectory.empty();
+  // whose numbers the scratch state taking its turn lacks). Both are kept from one propagation
+  // to the next: made the state written by reading the slots written and those each lacked at
+  // the end of the last one (stale_), or, when unknown, every slot. The bounds are kept per slot
+  // (out_of_bounds_) likewise, and after each step for the slots moved; the state is in bounds
+  // when no slot is out.
   if (trajectory.empty()) {
-    world_.read_state(scratch_[0]);
-    scratch_[1] = scratch_[0];
-    if (bounds_known) {
+    if (known) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        world_.read_slots(stale_[k], scratch_[k]);
+        world_.read_slots(world_.written_slots(), scratch_[k]);
+      }
       for (int slot : world_.written_slots()) check_bounds(scratch_[0], slot);
     } else {
+      world_.read_state(scratch_[0]);
+      scratch_[1] = scratch_[0];
       for (int slot = 0; slot < world_.slot_count(); ++slot) check_bounds(scratch_[0], slot);
     }
     for (std::vector<int>& moved : moved_) moved.clear();
   }
   StateView before = from;  // the last valid state
   int valid = 0;
+  int last = 0;  // the last step begun
   for (int j = 1; j <= steps; ++j) {
     // Step 1: integrate one propagation step, one ODE step after the other while the deadline
     // has not passed; the solver must have succeeded, the step must not be degenerate, and the
     // robot must not touch fixed geometry.
+    last = j;
     std::vector<int>& moved = moved_[static_cast<std::size_t>(j % 2)];
     moved.clear();
     for (int s = 0; s < substeps && last_stop_ == StopReason::kNone; ++s) {
@@ -152,22 +160,22 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
     }
     // Step 2: the state must be finite and in bounds; Step 3: the validator must accept it. The
     // state is read out of ODE once, straight into the trajectory's slot when one is asked for
-    // (the checks read it there), else into the scratch state taking its turn (see above).
+    // (the checks read it there), else into the scratch state taking its turn (see above; read
+    // after a stop too, so that it stays what the world holds).
     MutableStateView after = trajectory.empty()
                                  ? MutableStateView(scratch_[static_cast<std::size_t>(j % 2)])
                                  : trajectory.subspan(static_cast<std::size_t>(j - 1) * dim, dim);
-    if (last_stop_ != StopReason::kNone) bounds_kept = false;  // moved slots not looked at
+    bool in_bounds = false;
+    if (trajectory.empty()) {
+      world_.read_slots(moved_[0], after);
+      world_.read_slots(moved_[1], after);
+      for (int slot : moved) check_bounds(after, slot);
+      in_bounds = out_count_ == 0;
+    } else if (last_stop_ == StopReason::kNone) {
+      world_.read_state(after);
+      in_bounds = space_.within_bounds(after);
+    }
     if (last_stop_ == StopReason::kNone) {
-      bool in_bounds = false;
-      if (trajectory.empty()) {
-        world_.read_slots(moved_[0], after);
-        world_.read_slots(moved_[1], after);
-        for (int slot : moved) check_bounds(after, slot);
-        in_bounds = out_count_ == 0;
-      } else {
-        world_.read_state(after);
-        in_bounds = space_.within_bounds(after);
-      }
       if (!in_bounds)
         last_stop_ = StopReason::kOutOfBounds;
       else if (validator_ != nullptr &&
@@ -182,7 +190,17 @@ int PushPropagator::propagate_while_valid(StateView from, ControlView u, int ste
     before = after;
   }
   std::copy(before.begin(), before.end(), to.begin());  // the last valid state
-  if (bounds_kept) bounds_version_ = world_.version();
+  if (trajectory.empty()) {
+    // The scratch state of the last step begun holds the world's numbers; the other one lacks
+    // the slots that step moved.
+    const auto current = static_cast<std::size_t>(last % 2);
+    stale_[current].clear();
+    if (last == 0)
+      stale_[1 - current].clear();
+    else
+      stale_[1 - current] = moved_[current];
+    kept_version_ = world_.version();
+  }
   return valid;
 }
 

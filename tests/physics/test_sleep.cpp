@@ -542,3 +542,33 @@ TEST(Sleep, BoundsKeptPerSlotEqualAFullCheck) {
   EXPECT_EQ(kept.propagator().propagate_while_valid(kept.start(), push, 10, to), 10);
   EXPECT_TRUE(kept.world().written_slots().empty());
 }
+
+TEST(Sleep, AScratchStateKeptAcrossPropagationsLacksNothing) {
+  // The push propagator keeps its two scratch states from one propagation to the next, and reads
+  // into each only the slots written and those it lacked. A cube left to slide; the propagation
+  // that ends in the step at which it freezes (its velocities set to zero) leaves one scratch
+  // state without that step; the propagations that go on from its end (the cube neither written
+  // nor moved again) must still end with the cube's zero velocities, as a propagator that copies
+  // the whole state (its world written by hand before) finds.
+  const pp::Scene scene = room_with_cubes({0});
+  pp::PushSystem probe(scene), kept(scene), full(scene);
+  const std::size_t dim = probe.start().size();
+  const std::vector<Real> coast = {0.0, 0.0};
+  std::vector<Real> sliding = probe.start(), left(dim), trajectory(30 * dim);
+  sliding[kDim + pp::kLinVel] = 0.5;
+  ASSERT_EQ(probe.propagator().propagate_while_valid(sliding, coast, 30, left, trajectory), 30);
+  int frozen_at = 0;  // the first step after which the cube's velocity is exactly zero
+  for (int j = 1; j <= 30 && frozen_at == 0; ++j)
+    if (trajectory[(j - 1) * dim + kDim + pp::kLinVel] == 0.0) frozen_at = j;
+  ASSERT_GT(frozen_at, 1);
+  std::vector<Real> b(dim), to(dim), to_full(dim);
+  ASSERT_EQ(kept.propagator().propagate_while_valid(sliding, coast, frozen_at, b), frozen_at);
+  ASSERT_TRUE(kept.world().was_resting(1));
+  for (int steps = 1; steps <= 4; ++steps) {
+    full.world().write_state(probe.start());  // unknown to its propagator: it copies everything
+    ASSERT_EQ(kept.propagator().propagate_while_valid(b, coast, steps, to), steps);
+    ASSERT_EQ(full.propagator().propagate_while_valid(b, coast, steps, to_full), steps);
+    EXPECT_TRUE(same_bits(to.data(), to_full.data(), dim)) << steps << " steps";
+    EXPECT_EQ(to[kDim + pp::kLinVel], 0.0) << steps << " steps";
+  }
+}

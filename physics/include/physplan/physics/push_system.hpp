@@ -115,12 +115,14 @@ class PushPropagator final : public Propagator {
   std::vector<char> is_fixed_;                ///< per scene body
   std::array<std::vector<Real>, 2> scratch_;  ///< states after a step, taking turns (no trajectory)
   std::array<std::vector<int>, 2> moved_;     ///< the slots each scratch state's step moved
-  /// Per slot, whether the world's numbers are out of the bounds, how many are, and the world's
-  /// version() they were last kept at (the end of the last propagation that kept them).
+  std::array<std::vector<int>, 2> stale_;     ///< the slots each scratch state lacks, at the end
+  /// Per slot, whether the world's numbers are out of the bounds, and how many are.
   std::vector<char> out_of_bounds_;
   int out_count_ = 0;
   static constexpr std::uint64_t kUnknownVersion = ~std::uint64_t{0};
-  std::uint64_t bounds_version_ = kUnknownVersion;
+  /// The world's version() at the end of the last propagation without a trajectory: the
+  /// scratch states (but for stale_) and out_of_bounds_ are then the world's.
+  std::uint64_t kept_version_ = kUnknownVersion;
   StopReason last_stop_ = StopReason::kNone;
   std::array<std::int64_t, kCountedStopReasons> stops_{};
 };
