@@ -4,6 +4,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(physplan-micro
+  main.cpp              # Google Benchmark's main, refusing CSV output (see there)
   bm_nearest.cpp
   bm_tree.cpp
   bm_grid.cpp
@@ -13,7 +14,7 @@ add_executable(physplan-micro
   bm_syclop_lead.cpp    # SyCLoP's lead (Dijkstra) and free volume against the number of regions
   heap_counter.cpp      # counting operator new/delete: allocations per step, bytes per node
 )
-target_link_libraries(physplan-micro PRIVATE physplan::planners benchmark::benchmark_main)
+target_link_libraries(physplan-micro PRIVATE physplan::planners benchmark::benchmark)
 physplan_set_warnings(physplan-micro)
 
 # physics ----------------------------------------------------------------------------------
@@ -21,7 +22,7 @@ physplan_set_warnings(physplan-micro)
 # physplan-micro here, e.g.
 #   target_sources(physplan-micro PRIVATE bm_physics.cpp)
 #   target_link_libraries(physplan-micro PRIVATE physplan::physics)
-# physplan-micro links benchmark_main, so bm_physics.cpp must not define BENCHMARK_MAIN().
+# main.cpp is physplan-micro's main, so bm_physics.cpp must not define BENCHMARK_MAIN().
 # bm_support.cpp: the paper scenes, their workloads and the ODE-only world, shared by the
 # push-world benchmarks (bm_physics, bm_ode_state, bm_contacts, bm_rules).
 if(TARGET physplan_physics)
