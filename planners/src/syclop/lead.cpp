@@ -61,7 +61,7 @@ void LeadGraph::shortest_lead(Index from, Index to, std::vector<Index>& lead) {
   while (!heap_.empty() && heap_.top() != to) {
     const Index r = heap_.top();  // the nearest region not settled yet
     heap_.remove(r);
-    for (const Index e : decomposition_.edges(r)) {
+    for (Index e = decomposition_.first_edge(r); e < decomposition_.first_edge(r + 1); ++e) {
       const Index s = decomposition_.edge_target(e);
       const bool settled = !heap_.contains(s) && distance_[s] < std::numeric_limits<Real>::max();
       const Real through_r = distance_[r] + edge_cost(e);
@@ -86,7 +86,7 @@ void LeadGraph::random_lead(Index from, Index to, Rng& rng, std::vector<Index>& 
     const Index r = stack_.back();
     stack_.pop_back();
     shuffled_.clear();
-    for (const Index e : decomposition_.edges(r)) {
+    for (Index e = decomposition_.first_edge(r); e < decomposition_.first_edge(r + 1); ++e) {
       const Index s = decomposition_.edge_target(e);
       if (parent_[s] != kNoIndex) continue;
       parent_[s] = r;

@@ -22,10 +22,10 @@ TEST(SyclopDecomposition, NumbersRegionsRowByRowAndLinksTheEightNeighbours) {
   EXPECT_EQ(d.region_count(), 100);
   EXPECT_EQ(region_at(d, 1.5, 0.5), 1);
   EXPECT_EQ(region_at(d, 0.5, 1.5), 10);
-  EXPECT_EQ(region_at(d, 10.0, 10.0), 99);  // the upper bound belongs to the last region
-  EXPECT_EQ(d.edges(0).size(), 3u);         // a corner
-  EXPECT_EQ(d.edges(5).size(), 5u);         // a side
-  EXPECT_EQ(d.edges(55).size(), 8u);        // inside
+  EXPECT_EQ(region_at(d, 10.0, 10.0), 99);            // the upper bound belongs to the last region
+  EXPECT_EQ(d.first_edge(1) - d.first_edge(0), 3);    // a corner
+  EXPECT_EQ(d.first_edge(6) - d.first_edge(5), 5);    // a side
+  EXPECT_EQ(d.first_edge(56) - d.first_edge(55), 8);  // inside
   for (Index e = 0; e < d.edge_count(); ++e)
     EXPECT_NE(d.find_edge(d.edge_target(e), d.edge_source(e)), kNoIndex) << "edge " << e;
   EXPECT_FALSE(d.adjacent(0, 2));

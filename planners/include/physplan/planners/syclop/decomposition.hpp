@@ -9,7 +9,6 @@
 
 #include <array>
 #include <cstdint>
-#include <ranges>
 #include <vector>
 
 #include "physplan/problem.hpp"
@@ -83,17 +82,16 @@ class Decomposition {
   ///@}
 
   /// Adjacency, directed (the lead's estimates differ by direction; every adjacency appears once
-  /// each way): the edges, those leaving a region (consecutive), their ends, the edge from one
-  /// region to another (kNoIndex if they are not adjacent).
+  /// each way): the edges, those leaving a region (first_edge(region) up to, not including,
+  /// first_edge(region + 1)), their ends, the edge from one region to another (kNoIndex if they
+  /// are not adjacent).
   ///@{
   Index edge_count() const { return static_cast<Index>(edge_target_.size()); }
-  auto edges(Index region) const {
-    return std::views::iota(first_edge_[region], first_edge_[region + 1]);
-  }
+  Index first_edge(Index region) const { return first_edge_[region]; }
   Index edge_source(Index edge) const { return edge_source_[edge]; }
   Index edge_target(Index edge) const { return edge_target_[edge]; }
   Index find_edge(Index from, Index to) const {
-    for (const Index e : edges(from))
+    for (Index e = first_edge_[from]; e < first_edge_[from + 1]; ++e)
       if (edge_target_[e] == to) return e;
     return kNoIndex;
   }
