@@ -24,7 +24,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <map>
+#include <numeric>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -40,11 +44,9 @@ using physplan::bench::Propagation;
 namespace {
 
 constexpr std::uint64_t kWorkloadSeed = 7;
+constexpr int kPatch = 5;  // the scene `same_motion` reuses at every N: clutter_scene(5)
 
-const pp::Scene& clutter_scene(int n) {
-  static std::map<int, pp::Scene> scenes;
-  auto it = scenes.find(n);
-  if (it != scenes.end()) return it->second;
+pp::ClutterSettings clutter_settings(int n) {
   pp::ClutterSettings s;
   s.name = "bm-clutter-" + std::to_string(n);
   const double side = std::max(300.0, std::round(30.0 * std::sqrt(static_cast<double>(n))));
@@ -56,7 +58,54 @@ const pp::Scene& clutter_scene(int n) {
   s.walls = 0;
   s.start = {-0.4 * side, 0.4 * side};
   s.goal = {0.4 * side, -0.4 * side};
+  return s;
+}
+
+const pp::Scene& clutter_scene(int n) {
+  static std::map<int, pp::Scene> scenes;
+  auto it = scenes.find(n);
+  if (it != scenes.end()) return it->second;
+  const pp::ClutterSettings s = clutter_settings(n);
   return scenes.emplace(n, pp::parse_scene(pp::generate_clutter(s), s.name)).first->second;
+}
+
+// The scene of `same_motion` at N: clutter_scene(5)'s text verbatim (its walled 300 x 300 room,
+// robot, goal and 5 cubes: the first bodies and slots), then N - 5 free 12-unit cubes of 0.5 kg
+// on a 30-unit grid outside that room's walls (the density of 100 cubes in 300 x 300), ring by
+// ring from the room outwards, an outer room of four walls around them, and state bounds to
+// match. The inner walls keep the 5-cube workload inside them: the cubes outside are never
+// reached, and sleep from the first step on.
+const pp::Scene& same_motion_scene(int n) {
+  static std::map<int, pp::Scene> scenes;
+  auto it = scenes.find(n);
+  if (it != scenes.end()) return it->second;
+  const std::string patch = pp::generate_clutter(clutter_settings(kPatch));
+  const std::string bounds = "\nstate_bounds:\n  x: [-150, 150]\n  y: [-150, 150]\n";
+  const std::size_t cut = patch.find("\n" + bounds);  // after the last body's line
+  if (cut == std::string::npos) throw std::logic_error("bm_clutter: no state_bounds in the patch");
+  std::string far;
+  int placed = 0, ring = 6;  // ring k: the grid points at max(|x|, |y|) = 30 k; the room's walls
+                             // end at 151, so the first ring (180) keeps 23 units from them
+  for (; placed < n - kPatch; ++ring)
+    for (int j = -ring; j <= ring && placed < n - kPatch; ++j)
+      for (int i = -ring; i <= ring && placed < n - kPatch; ++i) {
+        if (std::max(std::abs(i), std::abs(j)) != ring) continue;
+        far += "  - {name: far_" + std::to_string(++placed) +
+               ", shape: box, size: [12, 12, 12], pose: [" + std::to_string(30 * i) + ", " +
+               std::to_string(30 * j) + ", 0], mass: 0.5, category: free}\n";
+      }
+  const std::string h = std::to_string(30 * ring), side = std::to_string(60 * ring);
+  far += "  - {name: outer_south, shape: box, size: [" + side + ", 2, 50], pose: [0, -" + h +
+         ", 0], category: fixed}\n" + "  - {name: outer_north, shape: box, size: [" + side +
+         ", 2, 50], pose: [0, " + h + ", 0], category: fixed}\n" +
+         "  - {name: outer_west, shape: box, size: [2, " + side + ", 50], pose: [-" + h +
+         ", 0, 0], category: fixed}\n" + "  - {name: outer_east, shape: box, size: [2, " + side +
+         ", 50], pose: [" + h + ", 0, 0], category: fixed}\n";
+  const std::string text = patch.substr(0, cut + 1) + far + "\nstate_bounds:\n  x: [-" + h + ", " +
+                           h + "]\n  y: [-" + h + ", " + h + "]\n" +
+                           patch.substr(cut + 1 + bounds.size());
+  const std::string name = "bm-same-motion-" + std::to_string(n);
+  return scenes.emplace(n, pp::parse_scene(text, name)).first->second;
 }
 
 // A planner-like workload (bm_support.hpp's grow_workload) kept to the regime measured here:
@@ -91,30 +140,98 @@ int propagations_for(int n, bool sleep) {
   return std::max(10, 2000 * 5 / n);  // an awake step costs about N times one body
 }
 
-void run_step(benchmark::State& state, int n, bool sleep, int max_moving = kMaxMoving) {
-  pp::Scene scene = clutter_scene(n);
-  scene.world.sleep_resting_bodies = sleep;
-  const std::vector<Propagation>& work =
-      clutter_workload(n, propagations_for(n, sleep), max_moving);
-  pp::PushSystem system(scene);
-  // Untimed: how many slots ODE integrates per step on this workload.
-  double awake = 0.0, awake_max = 0.0, counted = 0.0, still = 0.0;
+// clutter_workload(kPatch)'s propagations with the far cubes of same_motion_scene(n) appended to
+// each start state, at their start (asleep).
+const std::vector<Propagation>& same_motion_workload(int n) {
+  static std::map<int, std::vector<Propagation>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const std::vector<Real> start = pp::PushSystem(same_motion_scene(n)).start();
+  std::vector<Propagation> work = clutter_workload(kPatch, propagations_for(kPatch, true));
+  for (Propagation& p : work)
+    p.from.insert(p.from.end(), start.begin() + p.from.size(), start.end());
+  return cache.emplace(n, std::move(work)).first->second;
+}
+
+// Untimed, what a workload does: the slots ODE integrates per step (the robot included), and a
+// digest of the first `patch` slots' part of it, bit for bit: after each step the slots awake
+// and the patch's numbers, and each propagation's valid steps and end; and whether every slot
+// beyond the patch ends every propagation exactly as it began.
+struct Trace {
+  double awake = 0.0, awake_max = 0.0, still = 0.0;  // sums, then means per step (still_awake)
+  double counted = 0.0;                              // steps
+  std::uint64_t digest = 14695981039346656037ULL;    // FNV-1a
+  bool rest_unchanged = true;
+
+  template <class T>
+  void add(const T* data, std::size_t count) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+    for (std::size_t b = 0; b < count * sizeof(T); ++b)
+      digest = (digest ^ bytes[b]) * 1099511628211ULL;
+  }
+};
+
+Trace trace(pp::PushSystem& system, const std::vector<Propagation>& work, int patch) {
+  Trace t;
+  pp::World& world = system.world();
+  const auto head = static_cast<std::size_t>(patch * pp::kBodyStateSize);
+  std::vector<int> patch_slots(static_cast<std::size_t>(patch));
+  std::iota(patch_slots.begin(), patch_slots.end(), 0);
+  std::vector<Real> x(system.start().size()), to(x.size());
+  auto rest_as_begun = [&](const std::vector<Real>& end, const Propagation& p) {
+    return std::memcmp(end.data() + head, p.from.data() + head,
+                       (end.size() - head) * sizeof(Real)) == 0;
+  };
   for (const Propagation& p : work) {
-    system.world().write_state(p.from);
+    world.write_state(p.from);
     for (int k = 0; k < p.computed; ++k) {
-      if (system.world().step(p.u[0], p.u[1]) == pp::StepResult::kRefused) break;
-      const auto a = static_cast<double>(system.world().awake_slots().size());
-      for (int slot : system.world().awake_slots()) {
-        const dReal* v = dBodyGetLinearVel(system.world().ode_body(slot));
-        const dReal* w = dBodyGetAngularVel(system.world().ode_body(slot));
+      if (world.step(p.u[0], p.u[1]) == pp::StepResult::kRefused) break;
+      const auto a = static_cast<double>(world.awake_slots().size());
+      for (int slot : world.awake_slots()) {
+        const dReal* v = dBodyGetLinearVel(world.ode_body(slot));
+        const dReal* w = dBodyGetAngularVel(world.ode_body(slot));
         double fastest = 0.0;
         for (int c = 0; c < 3; ++c) fastest = std::max({fastest, std::fabs(v[c]), std::fabs(w[c])});
-        still += slot > 0 && fastest < 1e-3 ? 1.0 : 0.0;
+        t.still += slot > 0 && fastest < 1e-3 ? 1.0 : 0.0;
+        if (slot < patch) t.add(&slot, 1);
       }
-      awake += a;
-      awake_max = std::max(awake_max, a);
-      counted += 1.0;
+      world.read_slots(patch_slots, x);
+      t.add(x.data(), head);
+      t.awake += a;
+      t.awake_max = std::max(t.awake_max, a);
+      t.counted += 1.0;
     }
+    world.read_state(x);
+    t.rest_unchanged = t.rest_unchanged && rest_as_begun(x, p);
+    const int k = system.propagator().propagate_while_valid(p.from, {p.u, 2}, p.steps, to);
+    t.add(&k, 1);
+    t.add(to.data(), head);
+    t.rest_unchanged = t.rest_unchanged && rest_as_begun(to, p);
+  }
+  if (t.counted > 0) {
+    t.awake /= t.counted;
+    t.still /= t.counted;
+  }
+  return t;
+}
+
+enum class Variant { kAsleep, kAwake, kAlone, kSameMotion };
+
+void run_step(benchmark::State& state, int n, Variant variant) {
+  const bool sleep = variant != Variant::kAwake, same = variant == Variant::kSameMotion;
+  pp::Scene scene = same ? same_motion_scene(n) : clutter_scene(n);
+  scene.world.sleep_resting_bodies = sleep;
+  const std::vector<Propagation>& work =
+      same ? same_motion_workload(n)
+           : clutter_workload(n, propagations_for(n, sleep),
+                              variant == Variant::kAlone ? 0 : kMaxMoving);
+  pp::PushSystem system(scene);
+  const Trace t = trace(system, work, kPatch + 1);
+  if (same) {  // the patch's motion is the 5-cube scene's, bit for bit, and the rest sleeps
+    pp::PushSystem five(clutter_scene(kPatch));
+    const Trace reference =
+        trace(five, clutter_workload(kPatch, propagations_for(kPatch, true)), kPatch + 1);
+    state.counters["same_as_5"] = t.digest == reference.digest && t.rest_unchanged ? 1.0 : 0.0;
   }
   std::vector<Real> to(system.start().size());
   std::int64_t steps = 0;
@@ -127,9 +244,9 @@ void run_step(benchmark::State& state, int n, bool sleep, int max_moving = kMaxM
   }
   state.counters["per_step"] = benchmark::Counter(
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["awake"] = counted > 0 ? awake / counted : 0.0;
-  state.counters["awake_max"] = awake_max;
-  state.counters["still_awake"] = counted > 0 ? still / counted : 0.0;
+  state.counters["awake"] = t.awake;
+  state.counters["awake_max"] = t.awake_max;
+  state.counters["still_awake"] = t.still;
   state.counters["bodies"] = static_cast<double>(system.world().slot_count());
 }
 
@@ -152,13 +269,16 @@ int register_all() {
   for (int n : {5, 100, 1000}) {
     const std::string name = "n:" + std::to_string(n);
     benchmark::RegisterBenchmark(("ClutterStep/" + name + "/asleep").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, true); })
+                                 [n](benchmark::State& s) { run_step(s, n, Variant::kAsleep); })
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ClutterStep/" + name + "/awake").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, false); })
+                                 [n](benchmark::State& s) { run_step(s, n, Variant::kAwake); })
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ClutterStep/" + name + "/alone").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, true, 0); })
+                                 [n](benchmark::State& s) { run_step(s, n, Variant::kAlone); })
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("ClutterStep/" + name + "/same_motion").c_str(),
+                                 [n](benchmark::State& s) { run_step(s, n, Variant::kSameMotion); })
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ClutterWrite/" + name).c_str(), [n](benchmark::State& s) {
       run_write(s, n);
