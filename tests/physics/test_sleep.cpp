@@ -4,7 +4,9 @@
 // together; the contacts found for the bodies awake only equal those of a full query, and who
 // rests is who rests in a world given the same state afresh; and propagation stays exact, bit
 // for bit, with bodies asleep: the same stored state and control give the same bits in a fresh
-// world, in one go or split, with or without a trajectory.
+// world, in one go or split, with or without a trajectory; and cubes asleep where nothing reaches
+// them change nothing, bit for bit, in what does move.
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <span>
@@ -32,8 +34,11 @@ bool same_bits(const Real* a, const Real* b, std::size_t n) {
 }
 
 // The room of the physics tests with 20-unit cubes of mass 0.5 on the x axis at the given x,
-// named a, b, c, ... (scene bodies 4, 5, ..., slots 1, 2, ...).
-pp::Scene room_with_cubes(const std::vector<double>& xs) {
+// named a, b, c, ... (scene bodies 4, 5, ..., slots 1, 2, ...). With `far`, as many more cubes
+// (far0, far1, ...: the next slots) at those (x, y) outside the room's walls, in an outer room
+// 500 x 500 that the state bounds follow.
+pp::Scene room_with_cubes(const std::vector<double>& xs,
+                          const std::vector<std::array<double, 2>>& far = {}) {
   std::string text =
       "length_unit: mm\n"
       "world: {friction: {default: 0.15, pairs: [{between: [robot, floor], mu: 0}]}}\n"
@@ -45,7 +50,24 @@ pp::Scene room_with_cubes(const std::vector<double>& xs) {
     text += "  - {name: " + std::string(1, static_cast<char>('a' + i)) +
             ", shape: box, size: [20, 20, 20], pose: [" + std::to_string(xs[i]) +
             ", 0, 0], mass: 0.5, category: free}\n";
-  return pp::parse_scene(text, "room.yaml");
+  if (far.empty()) return pp::parse_scene(text, "room.yaml");
+  for (std::size_t i = 0; i < far.size(); ++i)
+    text += "  - {name: far" + std::to_string(i) + ", shape: box, size: [20, 20, 20], pose: [" +
+            std::to_string(far[i][0]) + ", " + std::to_string(far[i][1]) +
+            ", 0], mass: 0.5, category: free}\n";
+  text +=
+      "  - {name: outer_south, shape: box, size: [500, 2, 50], pose: [0, -250, 0], category: "
+      "fixed}\n"
+      "  - {name: outer_north, shape: box, size: [500, 2, 50], pose: [0, 250, 0], category: "
+      "fixed}\n"
+      "  - {name: outer_west, shape: box, size: [2, 500, 50], pose: [-250, 0, 0], category: "
+      "fixed}\n"
+      "  - {name: outer_east, shape: box, size: [2, 500, 50], pose: [250, 0, 0], category: "
+      "fixed}\n"
+      "state_bounds:\n"
+      "  x: [-250, 250]\n"
+      "  y: [-250, 250]\n";
+  return pp::parse_scene(text, "rooms.yaml");
 }
 
 // Two cubes 5 apart: "a" at x = 0 (scene body 4, slot 1), "b" at x = 25 (scene body 5, slot 2).
@@ -370,6 +392,53 @@ TEST(Sleep, ReplayIsExactWithSleepingBodies) {
       }
   }
   EXPECT_GT(woke, 0);  // the test saw bodies wake
+}
+
+TEST(Sleep, SleepingCubesFarAwayChangeNothing) {
+  // The room with a and b, and the same room inside a larger one with four cubes between their
+  // walls, where nothing reaches them. A random tree of pushes grown in the first, replayed step
+  // by step in the second with the far cubes' start appended to every state: after each step
+  // the same result, the same slots awake (the far cubes never among them), the room's slots the
+  // same bits, and the far cubes' numbers those they started with; the propagations end the same.
+  // What a sleeping body costs is measured on this (bench/micro/bm_clutter.cpp, same_motion).
+  const pp::Scene near_scene = room_with_cubes({0, 25});
+  const pp::Scene far_scene =
+      room_with_cubes({0, 25}, {{200, 0}, {-200, 120}, {0, 200}, {0, -200}});
+  pp::PushSystem near(near_scene), far(far_scene);
+  const std::size_t dim = near.start().size(), far_dim = far.start().size();
+  ASSERT_EQ(far_dim, dim + 4 * kDim);
+  const std::vector<std::vector<Real>> nodes = random_nodes(near, kSeed + 5, 40);
+  physplan::Rng rng(kSeed + 6);
+  auto extend = [&](std::vector<Real> x) {
+    x.insert(x.end(), far.start().begin() + static_cast<std::ptrdiff_t>(dim), far.start().end());
+    return x;
+  };
+  std::vector<Real> x(dim), y(far_dim);
+  std::size_t most_awake = 0;
+  int steps = 0;
+  for (const std::vector<Real>& node : nodes) {
+    const Real fx = rng.uniform(-10.0, 10.0), fy = rng.uniform(-10.0, 10.0);
+    near.world().write_state(node);
+    far.world().write_state(extend(node));
+    for (int i = 0; i < 30; ++i, ++steps) {
+      const pp::StepResult result = near.world().step(fx, fy);
+      ASSERT_EQ(far.world().step(fx, fy), result) << "step " << steps;
+      const std::span<const int> a = near.world().awake_slots(), b = far.world().awake_slots();
+      ASSERT_EQ(std::vector<int>(a.begin(), a.end()), std::vector<int>(b.begin(), b.end()))
+          << "step " << steps;
+      most_awake = std::max(most_awake, a.size());
+      near.world().read_state(x);
+      far.world().read_state(y);
+      ASSERT_TRUE(same_bits(x.data(), y.data(), dim)) << "step " << steps;
+      ASSERT_TRUE(same_bits(&y[dim], &far.start()[dim], far_dim - dim)) << "step " << steps;
+      if (result != pp::StepResult::kOk) break;
+    }
+    const std::vector<Real> u = {fx, fy};
+    const int k = near.propagator().propagate_while_valid(node, u, 30, x);
+    ASSERT_EQ(far.propagator().propagate_while_valid(extend(node), u, 30, y), k);
+    EXPECT_TRUE(same_bits(x.data(), y.data(), dim));
+  }
+  EXPECT_EQ(most_awake, 3U);  // the robot pushed a into b
 }
 
 namespace {
