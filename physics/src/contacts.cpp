@@ -33,6 +33,10 @@ bool is_sound(const fcl::Contactd& c) {
          std::fabs(c.normal.squaredNorm() - 1.0) <= kUnitNormalTolerance;  // false for NaN
 }
 
+// How much larger than its body's box a movable body's leaf in the broad phase is made when it is
+// re-placed: this share of the body's bounding radius on every side (see Impl::move).
+constexpr double kLeafMargin = 0.2;
+
 // An axis-aligned box, what the broad phase sorts bodies by.
 struct Aabb {
   Eigen::Vector3d lo, hi;
@@ -141,9 +145,15 @@ struct ContactGenerator::Impl {
     const double r = movable[s].bounding_radius;
     BroadPhaseBody& body = *movable_objects[s];
     body.set_box({pose.translation().array() - r, pose.translation().array() + r});
-    // A leaf's box may stay larger than its body's (FCL keeps it while it holds the new one):
-    // on_movable() compares the bodies' own boxes.
-    if (s < leaves.size()) movable_tree.update(leaves[s], body.getAABB());
+    // A leaf's box may stay larger than its body's: a leaf that no longer holds its body's box
+    // is re-placed with that box grown by kLeafMargin of r on every side, so that the next few
+    // steps of a moving body (up to 1.4 units each at the default speed bound) move no tree node
+    // at all. on_movable() compares the bodies' own boxes: the pairs found are the same.
+    if (s >= leaves.size() || leaves[s]->bv.contain(body.getAABB())) return;
+    const double grown = r * (1.0 + kLeafMargin);
+    movable_tree.update(leaves[s],
+                        fcl::AABBd(pose.translation() - Eigen::Vector3d::Constant(grown),
+                                   pose.translation() + Eigen::Vector3d::Constant(grown)));
   }
 
   // The broad phase's answers, one leaf whose box overlaps the queried slot's at a time.
