@@ -185,7 +185,7 @@ Trace trace(pp::PushSystem& system, const std::vector<Propagation>& work, int pa
   for (const Propagation& p : work) {
     world.write_state(p.from);
     for (int k = 0; k < p.computed; ++k) {
-      if (world.step(p.u[0], p.u[1]) == pp::StepResult::kRefused) break;
+      // The slots awake before a step are those it integrates.
       const auto a = static_cast<double>(world.awake_slots().size());
       for (int slot : world.awake_slots()) {
         const dReal* v = dBodyGetLinearVel(world.ode_body(slot));
@@ -195,6 +195,7 @@ Trace trace(pp::PushSystem& system, const std::vector<Propagation>& work, int pa
         t.still += slot > 0 && fastest < 1e-3 ? 1.0 : 0.0;
         if (slot < patch) t.add(&slot, 1);
       }
+      if (world.step(p.u[0], p.u[1]) == pp::StepResult::kRefused) break;
       world.read_slots(patch_slots, x);
       t.add(x.data(), head);
       t.awake += a;
