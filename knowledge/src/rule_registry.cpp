@@ -3,8 +3,9 @@
 
 #include <algorithm>
 #include <array>
-#include <mutex>
 #include <set>
+
+#include "physplan/named_registry.hpp"
 
 namespace physplan::knowledge {
 
@@ -13,60 +14,32 @@ namespace {
 // What "paper" stands for, in the order of rules.hpp (and of RuleSet::paper_rules).
 constexpr std::array<std::string_view, 3> kPaperRuleNames{"axis-only", "in-bounds", "free-push"};
 
-struct Registry {
-  std::mutex mutex;
-  std::vector<RuleEntry> entries;
-  Registry() {
-    entries.push_back({"axis-only",
-                       "a constrained body is pushed only on the faces normal to its axis, and "
-                       "moves only along it",
-                       [](const AbstractKnowledge&) { return axis_only_rule(); }});
-    entries.push_back({"in-bounds", "every body stays within the state bounds",
-                       [](const AbstractKnowledge&) { return in_bounds_rule(); }});
-    entries.push_back({"free-push", "free bodies may be pushed from anywhere",
-                       [](const AbstractKnowledge&) { return free_push_rule(); }});
-  }
-};
-
-Registry& registry() {
-  static Registry r;
+// The rules' registry: the program's one (named_registry.hpp), the paper's three first.
+NamedRegistry<RuleEntry>& registry() {
+  static NamedRegistry<RuleEntry> r(
+      "register_rule", "rule",
+      {{"axis-only",
+        "a constrained body is pushed only on the faces normal to its axis, and moves only along "
+        "it",
+        [](const AbstractKnowledge&) { return axis_only_rule(); }},
+       {"in-bounds", "every body stays within the state bounds",
+        [](const AbstractKnowledge&) { return in_bounds_rule(); }},
+       {"free-push", "free bodies may be pushed from anywhere",
+        [](const AbstractKnowledge&) { return free_push_rule(); }}});
   return r;
-}
-
-// The entry of that name, or null; the caller holds the lock.
-const RuleEntry* find(const Registry& r, std::string_view name) {
-  for (const RuleEntry& e : r.entries)
-    if (e.name == name) return &e;
-  return nullptr;
 }
 
 }  // namespace
 
 void register_rule(RuleEntry entry) {
-  check(!entry.name.empty(), "register_rule: expected a non-empty name");
   check(entry.name != kPaperRules,
         "register_rule: '" + entry.name + "' names the paper's rules as a group; choose another");
-  check(static_cast<bool>(entry.make), "register_rule: '" + entry.name + "' has no factory");
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  check(find(r, entry.name) == nullptr,
-        "register_rule: a rule named '" + entry.name + "' is already registered");
-  r.entries.push_back(std::move(entry));
+  registry().add(std::move(entry));  // refuses an empty name, no factory, a name taken
 }
 
-std::vector<std::string> rule_names() {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  std::vector<std::string> names;
-  for (const RuleEntry& e : r.entries) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> rule_names() { return registry().names(); }
 
-bool has_rule(std::string_view name) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  return find(r, name) != nullptr;
-}
+bool has_rule(std::string_view name) { return registry().contains(name); }
 
 std::vector<std::string> expand_rule_names(const std::vector<std::string>& names,
                                            const std::string& what) {
@@ -100,13 +73,8 @@ std::vector<std::string> expand_rule_names(const std::vector<std::string>& names
 RuleSet make_rule_set(const AbstractKnowledge& knowledge, const std::vector<std::string>& names) {
   RuleSet set(knowledge);
   for (const std::string& name : expand_rule_names(names)) {
-    RuleFactory make;
-    {
-      Registry& r = registry();
-      std::lock_guard lock(r.mutex);
-      make = find(r, name)->make;  // a copy: the factory runs without the lock
-    }
-    std::unique_ptr<Rule> rule = make(knowledge);
+    // Known (expand_rule_names checked), and it stays as it is: the factory runs without a lock.
+    std::unique_ptr<Rule> rule = registry().find(name)->make(knowledge);
     check(rule != nullptr && rule->name() == name,
           "rule '" + name + "': its factory made " +
               (rule ? "a rule named '" + rule->name() + "'" : std::string("no rule")) +

@@ -2,8 +2,8 @@
 #include "physplan/planners/registry.hpp"
 
 #include <algorithm>
-#include <mutex>
 
+#include "physplan/named_registry.hpp"
 #include "physplan/planners/est.hpp"
 #include "physplan/planners/kpiece.hpp"
 #include "physplan/planners/rrt.hpp"
@@ -125,65 +125,34 @@ std::unique_ptr<Planner> make_sst(const Problem& problem, Parameters& p) {
   return std::make_unique<Sst>(problem, finish(p, s));
 }
 
-struct Registry {
-  std::mutex mutex;
-  std::vector<PlannerEntry> entries;
-  Registry() {
-    entries.push_back({"rrt", "kinodynamic RRT (LaValle and Kuffner 2001)", make_rrt});
-    entries.push_back({"est", "expansive-spaces tree (Hsu, Latombe, Motwani 1997)", make_est});
-    entries.push_back(
-        {"kpiece", "KPIECE (Sucan and Kavraki 2012), as OMPL's KPIECE1", make_kpiece});
-    entries.push_back({"syclop-rrt", "SyCLoP with an RRT low level (Plaku, Kavraki and Vardi 2010)",
-                       make_syclop_rrt});
-    entries.push_back({"syclop-est", "SyCLoP with an EST low level (Plaku, Kavraki and Vardi 2010)",
-                       make_syclop_est});
-    entries.push_back({"sst",
-                       "Stable Sparse RRT (Li, Littlefield and Bekris 2016), optimising an "
-                       "objective",
-                       make_sst, true});
-  }
-};
-
-Registry& registry() {
-  static Registry r;
+// The planners' registry: the program's one (named_registry.hpp), the built-in planners first.
+NamedRegistry<PlannerEntry>& registry() {
+  static NamedRegistry<PlannerEntry> r(
+      "register_planner", "planner",
+      {{"rrt", "kinodynamic RRT (LaValle and Kuffner 2001)", make_rrt},
+       {"est", "expansive-spaces tree (Hsu, Latombe, Motwani 1997)", make_est},
+       {"kpiece", "KPIECE (Sucan and Kavraki 2012), as OMPL's KPIECE1", make_kpiece},
+       {"syclop-rrt", "SyCLoP with an RRT low level (Plaku, Kavraki and Vardi 2010)",
+        make_syclop_rrt},
+       {"syclop-est", "SyCLoP with an EST low level (Plaku, Kavraki and Vardi 2010)",
+        make_syclop_est},
+       {"sst", "Stable Sparse RRT (Li, Littlefield and Bekris 2016), optimising an objective",
+        make_sst, true}});
   return r;
 }
 
 }  // namespace
 
-void register_planner(PlannerEntry entry) {
-  check(!entry.name.empty(), "register_planner: expected a non-empty name");
-  check(static_cast<bool>(entry.make), "register_planner: '" + entry.name + "' has no factory");
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  for (const PlannerEntry& e : r.entries)
-    check(e.name != entry.name,
-          "register_planner: a planner named '" + entry.name + "' is already registered");
-  r.entries.push_back(std::move(entry));
-}
+void register_planner(PlannerEntry entry) { registry().add(std::move(entry)); }
 
-std::vector<std::string> planner_names() {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  std::vector<std::string> names;
-  for (const PlannerEntry& e : r.entries) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> planner_names() { return registry().names(); }
 
-bool has_planner(std::string_view name) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  return std::any_of(r.entries.begin(), r.entries.end(),
-                     [&](const PlannerEntry& e) { return e.name == name; });
-}
+bool has_planner(std::string_view name) { return registry().contains(name); }
 
 const PlannerEntry& planner_entry(std::string_view name) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  for (const PlannerEntry& e : r.entries)
-    if (e.name == name) return e;
+  if (const PlannerEntry* entry = registry().find(name)) return *entry;
   std::string list;
-  for (const PlannerEntry& e : r.entries) list += (list.empty() ? "" : ", ") + e.name;
+  for (const std::string& n : planner_names()) list += (list.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown planner '" + std::string(name) +
                               "'; known planners: " + list);
 }

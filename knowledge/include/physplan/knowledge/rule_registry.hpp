@@ -2,7 +2,8 @@
 /// @file
 /// The rule registry: rules by name, as planners are by name (planners/registry.hpp), so that a
 /// command line chooses them (physplan-bench --rules paper,my-rule) and a program or plugin adds
-/// its own without recompiling physplan.
+/// its own without recompiling physplan. The rules are in the program's one registry of rules
+/// (a NamedRegistry, physplan/named_registry.hpp), as the planners are in theirs.
 ///
 ///   ```
 ///   knowledge::register_rule({"my-rule", "what it demands", [](const AbstractKnowledge&) {

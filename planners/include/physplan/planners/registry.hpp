@@ -8,7 +8,9 @@
 ///   ```
 ///
 /// Unknown names and unknown or malformed settings throw std::invalid_argument naming them and
-/// listing what is known. A user's own planner is added with register_planner().
+/// listing what is known. A user's own planner is added with register_planner(), to the
+/// program's one registry of planners (a NamedRegistry, physplan/named_registry.hpp: threads may
+/// add and look up at once, and an entry, once added, stays as it is where it is).
 ///
 /// Whoever runs many planners on one problem (the benchmark) may compute once what they would
 /// each compute alike, and hand it to each as SharedEstimates (make_planner's last argument; a
