@@ -1,15 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bm_clutter: what one 0.07 s propagation step costs with N movable bodies of which only a few
-// move: the price of a body asleep against one awake.
+// move: the price of a body asleep against one awake. What each variant compares:
 //
 //   ClutterStep/n:N/asleep  PushPropagator::propagate_while_valid on a clutter scene of N free
 //                           12-unit cubes (physplan-scene generate: no fixed bodies, no inner
 //                           walls, a 300 x 300 room, larger from N = 100 on so that the density
-//                           stays that of 100 cubes in it), resting bodies asleep as in planning
-//   ClutterStep/n:N/awake   the same with every body simulated at every step
+//                           stays that of 100 cubes in it), resting bodies asleep as in planning,
+//                           on a workload grown on that scene. Planning's own case, but not the
+//                           same motion at every N: the more cubes, the more of them the robot
+//                           reaches, so that each step moves more of them (see `awake`); the
+//                           ratio of two N mixes what sleeping bodies cost with what moving
+//                           ones do
+//   ClutterStep/n:N/awake   the same workload with every body simulated at every step
 //   ClutterStep/n:N/alone   asleep, on a workload in which only the robot is ever awake (it
 //                           touches no cube): the same moving part at every N, so that the
-//                           difference between two N is what the sleeping bodies cost
+//                           difference between two N is what the sleeping bodies cost when
+//                           nothing but the robot moves
+//   ClutterStep/n:N/same_motion
+//                           asleep, on the 5-cube scene (n:5's room, walls, robot and cubes,
+//                           verbatim: the first bodies and slots) with N - 5 more cubes on a
+//                           30-unit grid outside its walls, in an outer room, replaying n:5's
+//                           workload with their start appended to every state: the same motion,
+//                           up to 3 cubes moving, at every N, checked bit for bit before timing
+//                           (`same_as_5` = 1: the slots awake at every step, the 5-cube patch's
+//                           numbers after it and each propagation's end are those of the 5-cube
+//                           scene, and the far cubes end every propagation as they began). So
+//                           (t_N - t_5) / (N - 5) is what one sleeping body costs a step while up
+//                           to 3 move, and t_N / t_5 the ratio of the scaling goals
 //   ClutterWrite/n:N        World::write_state alone, of the workload's start states in turn
 //                           (what a planner does before each propagation)
 //
@@ -17,8 +34,9 @@
 // control in [-10, 10] N, 10 to 50 steps, seed 7) but only of propagations in which at most 3
 // movable bodies are awake at any step: 2000 propagations asleep, fewer awake (where one step
 // costs about N times more); built outside the timed loop. per_step divides CPU time by the ODE
-// steps computed; `awake` is the mean number of slots ODE integrates a step (the robot included)
-// and `awake_max` the most, measured on the workload before timing. Part of physplan-micro:
+// steps computed; `awake` is the mean number of slots ODE integrates a step (the robot included;
+// awake at 5 against alone gives the cost of a body awake) and `awake_max` the most, measured on
+// the workload before timing. Part of physplan-micro:
 //   physplan-micro --benchmark_filter='Clutter'
 #include <benchmark/benchmark.h>
 
