@@ -3,7 +3,7 @@
 """Writes bench/RESULTS.md: the project's measured figures, dated, with the command and commit.
 
     python3 bench/results.py [--build build/release] [--runs 20] [--workers N]
-                             [--micro-filter REGEX] [--sections paper,optimising,micro]
+                             [--micro-filter REGEX] [--sections paper,optimising,scaling,micro]
                              [--out bench/RESULTS.md]
 
 It runs, from the build folder given (build it first: cmake --preset release && cmake --build
@@ -14,18 +14,24 @@ It runs, from the build folder given (build it first: cmake --preset release && 
      OBJECTIVES (action with a 10 s limit, smoothness with 30 s), --runs N each, into
      BUILD/bench-results/optimising-OBJECTIVE: SST's best cost against the best of the five, and
      every planner's robustness where the records have it;
-  3. physplan-micro, every benchmark matching --micro-filter, 3 repetitions, pinned to one core
+  3. physplan-bench over each generated family of FAMILIES (clutter-N: paper (a)'s room filling
+     up; lane-N: the same room and cubes with a lane kept clear from start to goal), KPIECE and
+     RRT, --runs N, into BUILD/bench-results/scaling-FAMILY: the report's scaling table and
+     figure (copied to bench/results-figures/scaling-FAMILY.svg), and from the records the steps
+     a run took against what one step cost;
+  4. physplan-micro, every benchmark matching --micro-filter, 3 repetitions, pinned to one core
      when taskset exists, into BUILD/bench-results/micro.json; bench/micro/figures.py turns it
      into the tables.
 Then it writes --out from those results alone: nothing in the file is typed by hand but the
 reference figures of OMPL, which say where they come from. --sections picks what is measured
 again; a section not picked is kept from the --out already there, with the date, commit and
-command that made it. Everything takes about 40 minutes on 2 cores (the optimising runs take
-their whole time limit, the micro-benchmarks 10 minutes). Python's standard library only.
+command that made it. Everything takes about an hour on 2 cores (the optimising runs take
+their whole time limit, the scaling runs 10 to 20 minutes, the micro-benchmarks 10). Python's standard library only.
 """
 import argparse
 import datetime
 import json
+import math
 import os
 import platform
 import shlex
@@ -45,7 +51,11 @@ NAMES["sst"] = "SST"
 # must reach on every scene, as a share of the best median of the five paper planners.
 OBJECTIVES = [("action", 10.0), ("smoothness", 30.0)]
 COST_GOAL = 0.7
-SECTIONS = ["paper", "optimising", "micro"]
+# The scaling runs: each family's scenes (N cubes; a tenth fixed, so 0.9 N movable), the planners.
+FAMILIES = [("clutter", [10, 20, 50, 100]), ("lane", [10, 20, 50, 100])]
+SCALING_PLANNERS = ["rrt", "kpiece"]
+FIGURES = ROOT / "bench" / "results-figures"
+SECTIONS = ["paper", "optimising", "scaling", "micro"]
 
 # Median time-to-solve [s] of OMPL 1.5's own control planners on OMPL's ODE extension (the
 # paper's setup: OMPL's planners, its OpenDE state propagator), scenes a / b / c, 20 seeds per
@@ -256,6 +266,50 @@ def optimising_table(records, objective, limit, runs, summary=None):
     return table
 
 
+def scaling_of(summary):
+    """The report's scaling section of a run's summary.md: its text, table and slope lines."""
+    lines, inside = [], False
+    for line in summary.read_text().splitlines():
+        if line.startswith("## "):
+            inside = line.startswith("## Scaling")
+        elif inside:
+            lines.append(line)
+    return "\n".join(lines).strip()
+
+
+def slope(pairs):
+    """The log-log slope from the first (N, value) to the last."""
+    (n0, v0), (n1, v1) = pairs[0], pairs[-1]
+    if v0 <= 0 or v1 <= 0:
+        return float("nan")
+    return (math.log(v1) - math.log(v0)) / (math.log(n1) - math.log(n0))
+
+
+def steps_table(records, family, sizes):
+    """Per planner and N, from the records: the physics steps a run took (valid and invalid),
+    the time one step cost, and the log-log slopes of both, whose sum is about the time's."""
+    by = {}
+    for r in records:
+        by.setdefault((r["planner"], r["scene"]), []).append(r)
+    out = ["| planner | scene | solved | median steps a run | median µs per step |",
+           "|---|---|---|---|---|"]
+    lines = []
+    for p in SCALING_PLANNERS:
+        steps, cost = [], []
+        for n in sizes:
+            rs = by.get((p, f"{family}-{n}"), [])
+            counts = [r["valid_steps"] + r["invalid_steps"] for r in rs]
+            each = [1e6 * r["propagate_seconds"] / c for r, c in zip(rs, counts) if c > 0]
+            steps.append((n, median(counts)))
+            cost.append((n, median(each)))
+            out.append(f"| {NAMES[p]} | {family}-{n} | {sum(r['success'] for r in rs)}/{len(rs)} | "
+                       f"{median(counts):.0f} | {median(each):.2f} |")
+        lines.append(f"- {NAMES[p]}: from {family}-{sizes[0]} to {family}-{sizes[-1]}, the steps "
+                     f"a run took grew with a log-log slope of {slope(steps):.2f} in N, the cost "
+                     f"of a step with {slope(cost):.2f}.")
+    return "\n".join(out) + "\n\n" + "\n".join(lines)
+
+
 def tables_with_rows(markdown):
     """figures.py's tables, without the comment line and the tables the filter left empty."""
     kept = []
@@ -383,6 +437,41 @@ median of the five on every scene, with at least 95 % of its runs solved.
 
 """ + "\n".join(parts)
 
+    if "scaling" in sections:
+        parts = []
+        FIGURES.mkdir(parents=True, exist_ok=True)
+        for family, sizes in FAMILIES:
+            folder = fresh(results / f"scaling-{family}")
+            flags = ["--scenes", ",".join(f"{family}-{n}" for n in sizes),
+                     "--planners", ",".join(SCALING_PLANNERS), "--runs", args.runs,
+                     "--workers", args.workers]
+            run([bench, *flags, "--out", folder], stdout=subprocess.DEVNULL)
+            figure = FIGURES / f"scaling-{family}.svg"
+            shutil.copyfile(folder / "figure_scaling.svg", figure)
+            parts.append(f"""### {family}-N
+
+`physplan-bench {" ".join(str(f) for f in flags)}`; the report: `{shown(folder)}`.
+
+{scaling_of(folder / "summary.md")}
+
+![median time against N on {family}-N]({os.path.relpath(figure, args.out.resolve().parent)})
+
+Where the time went: the physics steps a run took against what one step cost (the records'
+valid_steps + invalid_steps and propagate_seconds; medians over all runs).
+
+{steps_table(load_records(folder), family, sizes)}
+""")
+        written["scaling"] = f"""## Scaling with the number of cubes
+
+{stamp("scaling")}
+Two generated families in paper (a)'s room (bench/scenes/README.md): clutter-N fills the room
+with N cubes, so the task itself changes with N (from N = 50 on no path is free, cubes must be
+pushed); lane-N is the same room and cubes with a lane 30 wide kept clear from the start to the
+goal, the same task at every N amid N cubes. N in the tables is the number of movable bodies
+(0.9 x the cubes: a tenth are fixed).
+
+""" + "\n".join(parts)
+
     if "micro" in sections:
         data = results / "micro.json"
         pin = ["taskset", "-c", str((os.cpu_count() or 1) - 1)] if shutil.which("taskset") else []
@@ -403,7 +492,7 @@ medians of the CPU time (docs/benchmarking.md says what each benchmark times).
 
     page = """# Measured figures
 
-Written by bench/results.py. Do not edit: run it again (all sections: about 40 minutes on 2
+Written by bench/results.py. Do not edit: run it again (all sections: about an hour on 2
 cores; `--sections` measures some again and keeps the others). Each section names the command,
 date and commit that measured it; docs/benchmarking.md says how to measure well.
 """

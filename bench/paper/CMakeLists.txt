@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # physplan::bench: the paper's benchmark as a module (headers in include/physplan/bench/), and
 # physplan-bench, its program. Installed with the other modules; the scenes (bench/scenes, with
-# the clutter family) go to share/physplan/scenes, where an installed physplan-bench finds them
+# the clutter and lane families) go to share/physplan/scenes, where an installed physplan-bench finds them
 # by name. An executable of one's own links physplan::bench and calls physplan::bench::main
 # (main.hpp) after registering its planners. Nothing else in the tree depends on this module.
 find_package(nlohmann_json REQUIRED)

@@ -22,8 +22,9 @@ if(PHYSPLAN_BUILD_TESTS)
   physplan_scene_check(accepts_paper_scenes pass
                        "${_scenes}/paper_a.yaml;${_scenes}/paper_b.yaml;${_scenes}/paper_c.yaml"
                        -DSVG_DIR=${CMAKE_CURRENT_BINARY_DIR}/scene_svgs)
-  # The clutter family loads, and each file is what the command on its first line makes.
-  file(GLOB _clutter_scenes CONFIGURE_DEPENDS ${_scenes}/clutter/*.yaml)
+  # The generated families (clutter-N, lane-N) load, and each file is what the command on its
+  # first line makes.
+  file(GLOB _clutter_scenes CONFIGURE_DEPENDS ${_scenes}/clutter/*.yaml ${_scenes}/lane/*.yaml)
   physplan_scene_check(accepts_clutter_scenes pass "${_clutter_scenes}")
   add_test(NAME physplan_scene.clutter_files_are_reproducible
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:physplan-scene>

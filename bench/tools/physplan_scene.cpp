@@ -127,6 +127,10 @@ int main(int argc, char** argv) {
   add_pair(*gen, "--goal", goal, "the goal x,y (default: 0.4 of the room to the SE)");
   gen->add_option("--gap", s.gap, "free space kept around every body (units)")
       ->capture_default_str();
+  gen->add_option("--lane", s.lane,
+                  "width of a lane kept clear of walls and cubes along the segment from the "
+                  "start to the goal (0: none)")
+      ->capture_default_str();
   gen->add_option("--seed", s.seed, "the random generator's seed")->capture_default_str();
   gen->add_option("--out", out, "the scene file to write (default: the standard output)");
   CLI11_PARSE(app, argc, argv);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "physplan/angles.hpp"
 #include "physplan/physics/free_path.hpp"
 #include "physplan/physics/scene.hpp"
 
@@ -79,9 +80,19 @@ BodySpec make_box(std::string name, double sx, double sy, double sz, double x, d
   return b;
 }
 
-// Whether a body keeps `gap` from every placed one and from the robot at the start and the goal.
-// Separating-axis overlaps below -gap prove a gap of at least that (the true distance is larger).
-bool fits(const BodySpec& body, const std::vector<BodySpec>& placed, const ClutterSettings& s) {
+// The lane's straight part: a rectangle from the start to the goal, `lane` wide (its round ends
+// are discs of radius lane / 2 around the start and the goal; see fits()).
+BodySpec lane_rectangle(const ClutterSettings& s) {
+  const double dx = s.goal[0] - s.start[0], dy = s.goal[1] - s.start[1];
+  return make_box("lane", std::hypot(dx, dy), s.lane, 1.0, (s.start[0] + s.goal[0]) / 2,
+                  (s.start[1] + s.goal[1]) / 2, std::atan2(dy, dx) / kDegToRad);
+}
+
+// Whether a body keeps `gap` from every placed one, from the robot at the start and the goal,
+// and from the lane if there is one. Separating-axis overlaps below -gap prove a gap of at least
+// that (the true distance is larger).
+bool fits(const BodySpec& body, const std::vector<BodySpec>& placed, const ClutterSettings& s,
+          const BodySpec& lane) {
   const std::array<double, 4> box = footprint_box(body);
   for (const BodySpec& other : placed) {
     const std::array<double, 4> o = footprint_box(other);
@@ -93,8 +104,9 @@ bool fits(const BodySpec& body, const std::vector<BodySpec>& placed, const Clutt
   for (const auto& p : {s.start, s.goal}) {
     const Eigen::Vector2d at(p[0], p[1]);
     if (footprint_distance(body, at) < robot_clearance(body, s.robot_radius) + s.gap) return false;
+    if (s.lane > 0.0 && footprint_distance(body, at) < s.lane / 2 + s.gap) return false;
   }
-  return true;
+  return s.lane == 0.0 || penetration_depth(body, lane) <= -s.gap;
 }
 
 // The half extents of the room's inside, less `margin`.
@@ -107,11 +119,12 @@ template <class Make>
 BodySpec place(Make make, const std::vector<BodySpec>& placed, const ClutterSettings& s,
                const std::string& what) {
   const auto [hx, hy] = inside(s, s.gap);
+  const BodySpec lane = lane_rectangle(s);
   for (int t = 0; t < kMaxTries; ++t) {
     BodySpec body = make();
     const std::array<double, 4> box = footprint_box(body);
     if (box[0] < -hx || box[2] > hx || box[1] < -hy || box[3] > hy) continue;
-    if (fits(body, placed, s)) return body;
+    if (fits(body, placed, s, lane)) return body;
   }
   throw std::invalid_argument("generate: could not place " + what + " in " +
                               std::to_string(kMaxTries) +
@@ -164,6 +177,12 @@ void ClutterSettings::validate() const {
     refuse("robot-radius", number(robot_radius) + ": expected a length in [" +
                                number(kAcceptedLength.low) + ", 40] units");
   if (!(gap > 0.0 && gap <= 100.0)) refuse("gap", number(gap) + ": expected a length in (0, 100]");
+  const double widest = std::min(room[0], room[1]);
+  if (!(lane == 0.0 || (lane >= 2 * robot_radius && lane <= widest)))
+    refuse("lane", number(lane) +
+                       ": expected 0 (no lane) or a width in [2 x robot-radius, the "
+                       "room's shorter side] = [" +
+                       number(2 * robot_radius) + ", " + number(widest) + "] units");
   const auto [hx, hy] = inside(*this, robot_radius + gap);
   for (const auto& [flag, p] : {std::pair{"start", start}, std::pair{"goal", goal}})
     if (!(std::fabs(p[0]) <= hx && std::fabs(p[1]) <= hy))
@@ -178,7 +197,7 @@ std::string clutter_command(const ClutterSettings& s) {
          " --constrained-share " + number(s.constrained_share) + " --walls " +
          std::to_string(s.walls) + " --robot-radius " + number(s.robot_radius) + " --start " +
          pair_text(s.start) + " --goal " + pair_text(s.goal) + " --gap " + number(s.gap) +
-         " --seed " + std::to_string(s.seed);
+         (s.lane > 0.0 ? " --lane " + number(s.lane) : "") + " --seed " + std::to_string(s.seed);
 }
 
 std::string generate_clutter(const ClutterSettings& s) {
@@ -258,8 +277,9 @@ std::string generate_clutter(const ClutterSettings& s) {
       "description: \"" +
       s.name + ": " + std::to_string(s.cubes) + " cubes (" +
       std::to_string(s.cubes - fixed - constrained) + " free, " + std::to_string(constrained) +
-      " constrained, " + std::to_string(fixed) + " fixed), " + std::to_string(s.walls) +
-      " walls, seed " + std::to_string(s.seed) +
+      " constrained, " + std::to_string(fixed) + " fixed), " + std::to_string(s.walls) + " walls" +
+      (s.lane > 0.0 ? ", a lane " + number(s.lane) + " wide kept clear from start to goal" : "") +
+      ", seed " + std::to_string(s.seed) +
       "\"\n"
       "\n"
       "world:\n"

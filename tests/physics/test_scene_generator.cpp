@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The clutter-scene generator: its scenes load (every check of the loader), nothing overlaps,
 // the categories come in the counts asked for, the same seed gives the same bytes and another
-// seed other bytes, the file says how it was made and whether a free path exists, and the
-// committed clutter family is what the generator makes today.
+// seed other bytes, the file says how it was made and whether a free path exists, a lane keeps
+// every wall and cube out of its band (and no lane changes nothing), and the committed clutter
+// and lane families are what the generator makes today.
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -123,26 +126,91 @@ TEST(SceneGenerator, RefusesBadSettingsNamingTheFlag) {
   s.start = {-149, 0};
   EXPECT_EQ(error_of(s).rfind("--start: -149,0: expected", 0), 0u) << error_of(s);
   s = {};
+  s.lane = 5;  // narrower than the robot
+  EXPECT_EQ(error_of(s),
+            "--lane: 5: expected 0 (no lane) or a width in [2 x robot-radius, the "
+            "room's shorter side] = [20, 300] units");
+  s.lane = -1;
+  EXPECT_EQ(error_of(s).rfind("--lane: -1: expected", 0), 0u) << error_of(s);
+  s.lane = 301;
+  EXPECT_EQ(error_of(s).rfind("--lane: 301: expected", 0), 0u) << error_of(s);
+  s = {};
   s.cubes = 40;  // cubes of 50 to 60: far more than a 300 x 300 room holds
   s.cube_size = {50, 60};
   EXPECT_NE(error_of(s).find("the room is too full"), std::string::npos) << error_of(s);
 }
 
-// bench/scenes/clutter holds the family clutter-N: each file is what its first line makes.
-TEST(SceneGenerator, TheCommittedClutterFamilyIsWhatTheGeneratorMakes) {
-  for (int n : {10, 20, 50, 100, 200}) {
+TEST(SceneGenerator, ALaneKeepsEveryWallAndCubeOutOfItsBand) {
+  for (const std::uint64_t seed : {1, 2, 3}) {
     pp::ClutterSettings s;
-    s.name = "clutter-" + std::to_string(n);
-    s.cubes = n;
-    const std::string path = kScenes + "/clutter/" + s.name + ".yaml";
-    ASSERT_TRUE(std::filesystem::exists(path)) << path;
-    const std::string committed = read_file(path), made = pp::generate_clutter(s);
-    if (committed == made) continue;
-    std::istringstream a(committed), b(made);  // name the first line that differs
-    std::string la, lb;
-    int line = 1;
-    while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    ADD_FAILURE() << path << ":" << line << " differs from what its first line makes:\n  " << la
-                  << "\n  " << lb;
+    s.cubes = 150;
+    s.walls = 4;
+    s.lane = 30;
+    s.seed = seed;
+    s.start = {-100, 130};  // a segment that is not a diagonal: any yaw of the band
+    s.goal = {125, -40};
+    const pp::Scene scene = pp::parse_scene(pp::generate_clutter(s), "gen.yaml");
+    ASSERT_EQ(scene.bodies.size(), static_cast<std::size_t>(4 + 4 + 150));
+    const Eigen::Vector2d a(s.start[0], s.start[1]), b(s.goal[0], s.goal[1]);
+    const auto to_segment = [&](const Eigen::Vector2d& p) {
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      return (p - (a + t * (b - a))).norm();
+    };
+    for (std::size_t i = 4; i < scene.bodies.size(); ++i) {  // the room's walls are outside
+      const pp::BodySpec& body = scene.bodies[i];
+      // A convex footprint clear of the segment is nearest to it at one of its corners or at
+      // one of the segment's ends; points along the segment catch a footprint it crosses.
+      double nearest = std::min(pp::footprint_distance(body, a), pp::footprint_distance(body, b));
+      for (const Eigen::Vector2d& corner : pp::world_footprint(body))
+        nearest = std::min(nearest, to_segment(corner));
+      for (int k = 0; k <= 1000; ++k)
+        nearest = std::min(nearest, pp::footprint_distance(body, a + (b - a) * (k / 1000.0)));
+      EXPECT_GE(nearest, s.lane / 2) << "seed " << seed << ": " << body.name;
+    }
+    EXPECT_TRUE(pp::find_free_path(scene).exists) << "seed " << seed;
+  }
+}
+
+TEST(SceneGenerator, NoLaneIsTheSceneAsBeforeTheLaneExisted) {
+  pp::ClutterSettings s;
+  s.cubes = 50;
+  s.lane = 0;  // the default, said again
+  pp::ClutterSettings defaults;
+  defaults.cubes = 50;
+  EXPECT_EQ(pp::generate_clutter(s), pp::generate_clutter(defaults));
+  EXPECT_EQ(pp::clutter_command(s).find("--lane"), std::string::npos);
+  s.lane = 30;
+  const std::string text = pp::generate_clutter(s);
+  EXPECT_NE(first_line(text).find(" --gap 1 --lane 30 --seed 1"), std::string::npos);
+  EXPECT_NE(text.find(", a lane 30 wide kept clear from start to goal, seed 1"), std::string::npos);
+}
+
+// bench/scenes/clutter holds the family clutter-N, bench/scenes/lane the family lane-N (the
+// same with --lane 30): each file is what its first line makes.
+TEST(SceneGenerator, TheCommittedFamiliesAreWhatTheGeneratorMakes) {
+  for (const auto& [family, lane] : {std::pair{"clutter", 0.0}, std::pair{"lane", 30.0}})
+    for (int n : {10, 20, 50, 100, 200}) {
+      pp::ClutterSettings s;
+      s.name = std::string(family) + "-" + std::to_string(n);
+      s.cubes = n;
+      s.lane = lane;
+      const std::string path = kScenes + "/" + family + "/" + s.name + ".yaml";
+      ASSERT_TRUE(std::filesystem::exists(path)) << path;
+      const std::string committed = read_file(path), made = pp::generate_clutter(s);
+      if (committed == made) continue;
+      std::istringstream in_file(committed), in_made(made);  // name the first line that differs
+      std::string la, lb;
+      int line = 1;
+      while (std::getline(in_file, la) && std::getline(in_made, lb) && la == lb) ++line;
+      ADD_FAILURE() << path << ":" << line << " differs from what its first line makes:\n  " << la
+                    << "\n  " << lb;
+    }
+}
+
+// The lane family is the same task at every N: a free path with nothing moved, every time.
+TEST(SceneGenerator, EveryLaneSceneHasAFreePath) {
+  for (int n : {10, 20, 50, 100, 200}) {
+    const pp::Scene scene = pp::load_scene(kScenes + "/lane/lane-" + std::to_string(n) + ".yaml");
+    EXPECT_TRUE(pp::find_free_path(scene).exists) << "lane-" << n;
   }
 }

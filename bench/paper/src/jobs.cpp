@@ -46,7 +46,8 @@ std::string installed_scene_folder() {
 }
 
 // Where a scene's name is looked up, in order: $PHYSPLAN_SCENES, the installed share folder,
-// the source tree's bench/scenes; each with its clutter/ family (clutter-10 ... 200).
+// the source tree's bench/scenes; each with its generated families in clutter/ (clutter-10 ...
+// 200) and lane/ (lane-10 ... 200).
 std::vector<std::string> scene_folders() {
   std::vector<std::string> roots;
   if (const char* env = std::getenv("PHYSPLAN_SCENES")) roots.emplace_back(env);
@@ -57,6 +58,7 @@ std::vector<std::string> scene_folders() {
   for (const std::string& root : roots) {
     folders.push_back(root);
     folders.push_back(root + "/clutter");
+    folders.push_back(root + "/lane");
   }
   return folders;
 }

@@ -11,8 +11,8 @@
 /// implementation-defined distributions):
 ///   1. the four room walls, as in the paper's scenes;
 ///   2. the inner walls, then the cubes, each drawn at random (size, mass, yaw, position) and
-///      redrawn until it keeps `gap` units from everything placed, from the room's walls, and
-///      from the robot standing at the start or at the goal;
+///      redrawn until it keeps `gap` units from everything placed, from the room's walls, from
+///      the robot standing at the start or at the goal, and (with a lane) from the lane;
 ///   3. the categories, shuffled over the cubes in the exact counts the shares give;
 ///   4. the text, loaded back by the scene loader (every check it makes, overlaps included) and
 ///      proven by the free-path flood fill, whose answer the file states.
@@ -41,6 +41,13 @@ struct ClutterSettings {
   std::array<double, 2> start{-120, 120};  ///< the robot's start, inside the room
   std::array<double, 2> goal{120, -120};   ///< the goal disc's centre (radius robot_radius)
   double gap = 1.0;                        ///< units kept free around every placed body; > 0
+  /// The width of a lane kept clear: no inner wall or cube comes within lane / 2 of the segment
+  /// from the start to the goal (a band with round ends, kept `gap` from like a placed body),
+  /// so that the robot can drive straight to the goal with nothing moved, however many cubes
+  /// stand around it. 0 (the default) is no lane; otherwise 2 x robot_radius up to the room's
+  /// shorter side. Only a lane is written into the command line (--lane W), so scenes without
+  /// one read exactly as before the flag existed.
+  double lane = 0;
   /// The scene generator's seed: the same settings give the same file, byte for byte.
   std::uint64_t seed = 1;
 

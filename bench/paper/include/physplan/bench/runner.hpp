@@ -68,7 +68,7 @@ RunOutcome run_one(const Config& config, const PreparedScene& scene, const Job& 
 /// an existing file) is taken as it is and named by its stem; any other name is looked up as
 /// NAME.yaml in $PHYSPLAN_SCENES, then in share/physplan/scenes beside the program's bin/ folder
 /// (an installed physplan-bench), then in the source tree's bench/scenes; in each also in its
-/// clutter/ folder.
+/// clutter/ and lane/ folders.
 /// Throws std::invalid_argument when it is neither, listing the known names.
 SceneRef resolve_scene(const std::string& name_or_file);
 
