@@ -32,6 +32,7 @@ import argparse
 import datetime
 import json
 import math
+import re
 import os
 import platform
 import shlex
@@ -285,6 +286,34 @@ def slope(pairs):
     return (math.log(v1) - math.log(v0)) / (math.log(n1) - math.log(n0))
 
 
+def free_path(family, n):
+    """Whether the committed scene file says a free path exists (its second line)."""
+    lines = (ROOT / "bench" / "scenes" / family / f"{family}-{n}.yaml").read_text().splitlines()
+    return len(lines) > 1 and lines[1].startswith("# free path with nothing moved: yes")
+
+
+def goal_lines(scaling, records, family, sizes):
+    """Per planner: the goal (time sub-linear in N, at least 95 % solved where a path is free)."""
+    out = []
+    for p in SCALING_PLANNERS:
+        found = re.search(rf"^- {re.escape(NAMES[p])}: .* log-log slope of (-?[0-9.]+)", scaling,
+                          re.MULTILINE)
+        solved = {n: [r["success"] for r in records
+                      if r["planner"] == p and r["scene"] == f"{family}-{n}"] for n in sizes}
+        free = [n for n in sizes if free_path(family, n)]
+        low = min(free, key=lambda n: sum(solved[n]) / max(len(solved[n]), 1), default=None)
+        if found is None or low is None:
+            out.append(f"- {NAMES[p]}: no slope or no scene with a free path; the goal is not "
+                       f"measured here.")
+            continue
+        k, runs = sum(solved[low]), len(solved[low])
+        met = float(found.group(1)) < 1 and k >= 0.95 * runs
+        out.append(f"- {NAMES[p]}: slope {found.group(1)}; the fewest solved where a path is free "
+                   f"({', '.join(f'{family}-{n}' for n in free)}): {k}/{runs} on {family}-{low}. "
+                   f"The goal (slope below 1, >= 95 % solved) is {'met' if met else 'missed'}.")
+    return "\n".join(out)
+
+
 def steps_table(records, family, sizes):
     """Per planner and N, from the records: the physics steps a run took (valid and invalid),
     the time one step cost, and the log-log slopes of both, whose sum is about the time's."""
@@ -448,18 +477,21 @@ median of the five on every scene, with at least 95 % of its runs solved.
             run([bench, *flags, "--out", folder], stdout=subprocess.DEVNULL)
             figure = FIGURES / f"scaling-{family}.svg"
             shutil.copyfile(folder / "figure_scaling.svg", figure)
+            scaling, records = scaling_of(folder / "summary.md"), load_records(folder)
             parts.append(f"""### {family}-N
 
 `physplan-bench {" ".join(str(f) for f in flags)}`; the report: `{shown(folder)}`.
 
-{scaling_of(folder / "summary.md")}
+{scaling}
+
+{goal_lines(scaling, records, family, sizes)}
 
 ![median time against N on {family}-N]({os.path.relpath(figure, args.out.resolve().parent)})
 
 Where the time went: the physics steps a run took against what one step cost (the records'
 valid_steps + invalid_steps and propagate_seconds; medians over all runs).
 
-{steps_table(load_records(folder), family, sizes)}
+{steps_table(records, family, sizes)}
 """)
         written["scaling"] = f"""## Scaling with the number of cubes
 
