@@ -140,6 +140,7 @@ def main(paths):
     planner_internals(get)
     push_world_internals(get)
     physics(get)
+    clutter(r)
     metrics(get)
 
 
@@ -206,6 +207,36 @@ def physics(get):
     print("| awake / floor | " + " | ".join(
         f"{ns(get(f'PushPropagateAwake/{s}'), 'per_step') / ns(get(f'OdeFloor/{s}'), 'per_step'):.2f}"
         for s in scenes) + " |")
+
+
+def clutter(r):
+    """bm_clutter.cpp: one propagation step with N movable bodies, per variant, against N = 5."""
+    get = r.get
+    sizes = (5, 100, 1000)
+    order = ["same_motion", "alone", "asleep", "awake"]
+    found = sorted({name.split("/")[2] for name in r if name.startswith("ClutterStep/")},
+                   key=lambda v: order.index(v) if v in order else len(order))
+    if not found:
+        return
+    print("\n| one 0.07 s step, N movable bodies (bm_clutter.cpp) | N | per ODE step | "
+          "x N = 5 | slots awake, robot included: mean (most) | (t_N - t_5) / (N - 5) |")
+    print("|---|---|---|---|---|---|")
+    for variant in found:
+        base = get(f"ClutterStep/n:5/{variant}")
+        for n in sizes:
+            e = get(f"ClutterStep/n:{n}/{variant}")
+            if not e:
+                continue
+            t = ns(e, "per_step")
+            ratio = f"{t / ns(base, 'per_step'):.2f}" if base else ""
+            extra = (fmt_ns((t - ns(base, "per_step")) / (n - 5)) if base and n > 5 else "")
+            print(f"| {variant} | {n} | {fmt_ns(t)} | {ratio} | "
+                  f"{e['awake']:.2f} ({e['awake_max']:.0f}) | {extra} |")
+    writes = [get(f"ClutterWrite/n:{n}") for n in sizes]
+    if all(writes):
+        print("| `World::write_state` of the workload's start states | " +
+              " / ".join(str(n) for n in sizes) + " | " +
+              " / ".join(fmt_ns(ns(w, "per_write")) for w in writes) + " | | | |")
 
 
 def metrics(get):
