@@ -316,26 +316,47 @@ def goal_lines(scaling, records, family, sizes):
 
 def steps_table(records, family, sizes):
     """Per planner and N, from the records: the physics steps a run took (valid and invalid),
-    the time one step cost, and the log-log slopes of both, whose sum is about the time's."""
+    the time one step cost, the cubes in motion per step (moving_body_steps over the steps, one
+    ODE step each on these scenes) and the time per step per body integrated (the robot and the
+    cubes in motion), all medians over the runs of each run's own figure; the log-log slopes of
+    steps and cost, whose sum is about the time's, and whether the cost follows what moves."""
     by = {}
     for r in records:
         by.setdefault((r["planner"], r["scene"]), []).append(r)
-    out = ["| planner | scene | solved | median steps a run | median µs per step |",
-           "|---|---|---|---|---|"]
-    lines = []
+    out = ["| planner | scene | solved | median steps a run | median µs per step | "
+           "moving cubes per step, mean | µs per step per (1 + moving cubes) |",
+           "|---|---|---|---|---|---|---|"]
+    lines, follows = [], []
     for p in SCALING_PLANNERS:
-        steps, cost = [], []
+        steps, cost, moving, per_body = [], [], [], []
         for n in sizes:
             rs = by.get((p, f"{family}-{n}"), [])
             counts = [r["valid_steps"] + r["invalid_steps"] for r in rs]
             each = [1e6 * r["propagate_seconds"] / c for r, c in zip(rs, counts) if c > 0]
+            # Records written before the count have no moving_body_steps: no figure then.
+            moves = [r["moving_body_steps"] / c for r, c in zip(rs, counts)
+                     if c > 0 and "moving_body_steps" in r]
+            bodies = [1e6 * r["propagate_seconds"] / c / (1 + r["moving_body_steps"] / c)
+                      for r, c in zip(rs, counts) if c > 0 and "moving_body_steps" in r]
             steps.append((n, median(counts)))
             cost.append((n, median(each)))
+            moving.append((n, median(moves)))
+            per_body.append((n, median(bodies)))
             out.append(f"| {NAMES[p]} | {family}-{n} | {sum(r['success'] for r in rs)}/{len(rs)} | "
-                       f"{median(counts):.0f} | {median(each):.2f} |")
+                       f"{median(counts):.0f} | {median(each):.2f} | {median(moves):.2f} | "
+                       f"{median(bodies):.2f} |")
         lines.append(f"- {NAMES[p]}: from {family}-{sizes[0]} to {family}-{sizes[-1]}, the steps "
                      f"a run took grew with a log-log slope of {slope(steps):.2f} in N, the cost "
                      f"of a step with {slope(cost):.2f}.")
+        # Most of the step's growth explained by what moves: the cost per body integrated grows
+        # with less than half the slope of the step's cost.
+        explained = slope(per_body) < 0.5 * slope(cost)
+        follows.append(f"{NAMES[p]} {moving[0][1]:.2f} to {moving[-1][1]:.2f} moving cubes a "
+                       f"step, µs per step with a slope of {slope(cost):.2f} and per (1 + moving "
+                       f"cubes) with {slope(per_body):.2f}, so the step's cost "
+                       f"{'follows what moves' if explained else 'grows beyond what moves'}")
+    lines.append(f"- What moves, {family}-N: {'; '.join(follows)} (a slope near 0 in the last: a "
+                 f"step costs what moves; near the step's own: it costs what exists).")
     return "\n".join(out) + "\n\n" + "\n".join(lines)
 
 
@@ -488,8 +509,10 @@ median of the five on every scene, with at least 95 % of its runs solved.
 
 ![median time against N on {family}-N]({os.path.relpath(figure, args.out.resolve().parent)})
 
-Where the time went: the physics steps a run took against what one step cost (the records'
-valid_steps + invalid_steps and propagate_seconds; medians over all runs).
+Where the time went: the physics steps a run took against what one step cost, and the cubes in
+motion per step (the records' valid_steps + invalid_steps, propagate_seconds and
+moving_body_steps: the cubes ODE integrated, summed over planning's steps; each column the
+median over all runs of the run's own figure).
 
 {steps_table(records, family, sizes)}
 """)

@@ -561,8 +561,10 @@ StepResult World::step(Real fx, Real fy) {
     dJointAttach(j, body_of(c.a), body_of(c.b));
   }
 
-  // Step 3: the robot's force, the solver (frozen bodies are not in ODE's world at all).
+  // Step 3: the robot's force, the solver (frozen bodies are not in ODE's world at all). The
+  // bodies integrated are those awake, the robot (always awake) among them.
   dBodyAddForce(bodies_[0], fx, fy, 0.0);
+  moving_body_steps_ += static_cast<std::int64_t>(awake_.size()) - 1;
   lcp_failed_this_step = false;  // world.hpp, trap 4
   if (w.solver == Solver::kStep) {
     dWorldStep(world_, w.ode_step);

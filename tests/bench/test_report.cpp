@@ -87,6 +87,7 @@ RunRecord record(const std::string& scene, const std::string& planner, int run, 
   r.iterations = std::int64_t{100} * (run + 1);
   r.propagations = std::int64_t{90} * (run + 1);
   r.tree_size = 50;
+  r.moving_body_steps = std::int64_t{7} * (run + 1);
   r.propagate_seconds = 0.75 * time;
   r.other_seconds = 0.25 * time;
   r.replay_reaches_goal = success;
@@ -368,7 +369,8 @@ TEST(OmplLog, HasExactlyTheDocumentedStructure) {
     for (const char* required :
          {"time REAL", "solved BOOLEAN", "status ENUM", "approximate solution BOOLEAN",
           "correct solution BOOLEAN", "graph states INTEGER", "solution length REAL",
-          "solution segments INTEGER", "iterations INTEGER", "propagations INTEGER", "action REAL",
+          "solution segments INTEGER", "iterations INTEGER", "propagations INTEGER",
+          "moving body steps INTEGER", "action REAL",
           "power REAL", "smoothness REAL", "rule rejections axis_only INTEGER",
           "physics stops robot_touches_a_fixed_body INTEGER"})
       EXPECT_NE(std::find(props.begin(), props.end(), required), props.end()) << required;
@@ -387,6 +389,7 @@ TEST(OmplLog, HasExactlyTheDocumentedStructure) {
   EXPECT_EQ(rrt[3][column("approximate solution BOOLEAN")], "1");
   EXPECT_EQ(rrt[3][column("action REAL")], "");  // no solution: an empty value (NULL)
   EXPECT_EQ(rrt[0][column("time REAL")], "5");
+  EXPECT_EQ(rrt[1][column("moving body steps INTEGER")], "14");
   EXPECT_EQ(log.runs[1][0][column("status ENUM")], "4");  // EST: none -> Timeout
   // The best cost over time as progress properties: RRT's run 0 solved at 5 s with action 20
   // after 100 iterations; run 3 failed, so it has no sample.
@@ -424,7 +427,8 @@ TEST(RunsCsv, OneRowPerRunWithEveryFieldButTheControls) {
   const std::string& header = lines[0];
   for (const char* column :
        {"scene", "planner", "run", "seed", "status", "time", "success", "action", "power",
-        "smoothness", "duration", "path_length", "steps_checked", "wall_seconds", "rule_axis-only",
+        "smoothness", "duration", "path_length", "steps_checked", "moving_body_steps",
+        "wall_seconds", "rule_axis-only",
         "rule_no-fixed-contact", "stop_robot touches a fixed body"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
   EXPECT_EQ(header.find("controls"), std::string::npos);

@@ -5,6 +5,7 @@
 // AddressSanitizer, so that no run meets its 20 s limit and every record is repeatable).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -217,6 +218,13 @@ TEST(Runner, ARunsRecordIsTheSameWhateverRanBeforeIt) {
   const Job job{.scene = 0, .planner = "syclop-est", .run = 0, .seed = 5};
   const nlohmann::json alone = without_timing(run_one(c, scene, job).record);
   EXPECT_GT(alone["steps_checked"].get<std::int64_t>(), 0);
+  // Planning's moving bodies: at most every movable body at every step taken (one ODE step each).
+  const auto steps_taken =
+      alone["valid_steps"].get<std::int64_t>() + alone["invalid_steps"].get<std::int64_t>();
+  const auto movable = std::count_if(scene.scene.bodies.begin(), scene.scene.bodies.end(),
+                                     [](const auto& b) { return b.movable(); });
+  EXPECT_GT(alone["moving_body_steps"].get<std::int64_t>(), 0);
+  EXPECT_LE(alone["moving_body_steps"].get<std::int64_t>(), steps_taken * movable);
   run_one(c, scene, {.scene = 0, .planner = "syclop-rrt", .run = 1, .seed = 6});
   EXPECT_EQ(without_timing(run_one(c, scene, job).record), alone);
   // With estimates measured anew (as another process would): the same record.

@@ -6,9 +6,11 @@
 // for bit, with bodies asleep: the same stored state and control give the same bits in a fresh
 // world, in one go or split, with or without a trajectory; and cubes asleep where nothing reaches
 // them change nothing, bit for bit, in what does move.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -163,6 +165,37 @@ TEST(Sleep, ARestingCubeSleepsUntilTouchedAndWakesWhatItTouches) {
   ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk);
   w.read_state(x);
   EXPECT_GT(x[2 * kDim], 25.0);  // and b moved off
+}
+
+TEST(Sleep, TheWorldCountsTheMovableBodiesItIntegrates) {
+  // The robot pushes "a" into "b": before each step, the movable slots not resting are counted
+  // by hand; the world's sum over the steps equals theirs. Both cubes sleep at first, so the
+  // count is below every movable body every step (the robot, always awake, is not counted).
+  pp::World w(room_with_two_cubes());
+  w.write_state(w.initial_state());
+  const std::int64_t before = w.moving_body_steps();
+  std::int64_t by_hand = 0;
+  int steps = 0;
+  std::vector<int> awake_at;  // per step: the movable bodies awake
+  for (; steps < 60 && !touch(w, 4, 5); ++steps) {
+    int awake = 0;
+    for (int slot = 1; slot < w.slot_count(); ++slot) awake += w.resting(slot) ? 0 : 1;
+    awake_at.push_back(awake);
+    by_hand += awake;
+    ASSERT_EQ(w.step(4.0, 0.0), pp::StepResult::kOk) << "step " << steps;
+  }
+  ASSERT_TRUE(touch(w, 4, 5));  // a reached b
+  EXPECT_EQ(w.moving_body_steps() - before, by_hand);
+  EXPECT_EQ(awake_at.front(), 0);  // nothing touched yet: both asleep
+  EXPECT_EQ(*std::max_element(awake_at.begin(), awake_at.end()), 1);  // a alone, pushed
+  EXPECT_LT(by_hand, std::int64_t{2} * steps);
+  // A refused step integrates nothing and adds nothing.
+  const std::vector<Real> bad(static_cast<std::size_t>(w.state_dimension()),
+                              std::numeric_limits<Real>::quiet_NaN());
+  w.write_state(bad);
+  const std::int64_t at_refusal = w.moving_body_steps();
+  EXPECT_EQ(w.step(4.0, 0.0), pp::StepResult::kRefused);
+  EXPECT_EQ(w.moving_body_steps(), at_refusal);
 }
 
 TEST(Sleep, ATiltedButStillCubeSleepsAndWakesOnContact) {

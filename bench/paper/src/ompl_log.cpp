@@ -73,6 +73,8 @@ std::vector<RunProperty> run_properties(const std::vector<RunRecord>& records) {
       {"propagations INTEGER", [](const RunRecord& r) { return std::to_string(r.propagations); }},
       {"valid steps INTEGER", [](const RunRecord& r) { return std::to_string(r.valid_steps); }},
       {"invalid steps INTEGER", [](const RunRecord& r) { return std::to_string(r.invalid_steps); }},
+      {"moving body steps INTEGER",
+       [](const RunRecord& r) { return std::to_string(r.moving_body_steps); }},
       {"propagation time REAL", [](const RunRecord& r) { return ompl_real(r.propagate_seconds); }},
       {"other time REAL", [](const RunRecord& r) { return ompl_real(r.other_seconds); }},
       {"goal distance REAL", [](const RunRecord& r) { return ompl_real(r.goal_distance); }},

@@ -217,6 +217,7 @@ json to_json(const RunRecord& r) {
             {"valid_steps", r.valid_steps},
             {"invalid_steps", r.invalid_steps},
             {"tree_size", r.tree_size},
+            {"moving_body_steps", r.moving_body_steps},
             {"propagate_seconds", r.propagate_seconds},
             {"other_seconds", r.other_seconds},
             {"replay_reaches_goal", r.replay_reaches_goal},
@@ -270,6 +271,7 @@ RunRecord record_from_json(const json& j) {
   r.valid_steps = j.at("valid_steps");
   r.invalid_steps = j.at("invalid_steps");
   r.tree_size = j.at("tree_size");
+  r.moving_body_steps = j.value("moving_body_steps", std::int64_t{0});  // absent in older records
   r.propagate_seconds = j.at("propagate_seconds");
   r.other_seconds = j.at("other_seconds");
   r.replay_reaches_goal = j.at("replay_reaches_goal");

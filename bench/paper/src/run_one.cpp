@@ -109,7 +109,9 @@ RunOutcome run_one(const Config& config, const PreparedScene& prepared, const Jo
   auto planner =
       make_planner(job.planner, problem, planner_parameters(config, scene, job.planner, job.seed),
                    prepared.shared);
+  const std::int64_t moving_before = system.world().moving_body_steps();
   const PlannerResult result = planner->solve({.max_seconds = config.time_limit});
+  r.moving_body_steps = system.world().moving_body_steps() - moving_before;  // planning's only
   r.status = std::string(to_string(result.status));
   r.time = result.counters.total_seconds;
   r.goal_distance = result.goal_distance;

@@ -38,6 +38,7 @@ void write_runs_csv(const std::vector<RunRecord>& records, const std::string& fi
       {"valid_steps", [&](const RunRecord& r) { return integer(r.valid_steps); }},
       {"invalid_steps", [&](const RunRecord& r) { return integer(r.invalid_steps); }},
       {"tree_size", [&](const RunRecord& r) { return integer(r.tree_size); }},
+      {"moving_body_steps", [&](const RunRecord& r) { return integer(r.moving_body_steps); }},
       {"propagate_seconds", [](const RunRecord& r) { return exact_number(r.propagate_seconds); }},
       {"other_seconds", [](const RunRecord& r) { return exact_number(r.other_seconds); }},
       {"replay_reaches_goal", [](const RunRecord& r) { return boolean(r.replay_reaches_goal); }},

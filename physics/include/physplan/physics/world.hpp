@@ -167,6 +167,11 @@ class World {
   /// v and sees it at v + 1 after a write_state (or step) knows that only written_slots() (or
   /// moved_slots()) may hold other numbers (the push propagator keeps its bounds so).
   std::uint64_t version() const { return version_; }
+  /// The movable bodies ODE integrated (the slots awake, less the robot), summed over every step()
+  /// that reached ODE since the world was built (a refused step adds nothing): with the steps
+  /// taken, the mean number of bodies in motion per step. Never reset; a user who wants the
+  /// count of some stretch of steps reads it before and after.
+  std::int64_t moving_body_steps() const { return moving_body_steps_; }
 
   /// Kinetic plus potential energy of every movable body (J in the scene's units).
   Real energy() const;
@@ -226,6 +231,7 @@ class World {
   std::vector<Real> held_;
   std::vector<char> held_writable_;
   std::uint64_t version_ = 0;            ///< see version()
+  std::int64_t moving_body_steps_ = 0;   ///< see moving_body_steps()
   int reorder_from_ = 0;                 ///< the lowest slot made again since the last step
   std::vector<int> slot_of_scene_body_;  ///< per scene body; -1 for fixed ones
   /// Sleeping (see step()), per slot: rests at the current configuration; frozen (parked: out of

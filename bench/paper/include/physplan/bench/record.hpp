@@ -105,6 +105,11 @@ struct RunRecord {
   std::int64_t tree_size = 0;
   double propagate_seconds = 0.0, other_seconds = 0.0;
   ///@}
+  /// The movable bodies the push world integrated, summed over the ODE steps of planning only (not
+  /// of the check or the robustness replays): World::moving_body_steps(). Over the steps taken
+  /// (valid_steps + invalid_steps, one ODE step each on the shipped scenes), the mean number of
+  /// bodies in motion per step.
+  std::int64_t moving_body_steps = 0;
   // The check: the controls replayed from the start (chained), under the paper's rules.
   bool replay_reaches_goal = false;  ///< under the validator the planner used
   bool rules_respected = false;      ///< no paper rule broken along the replay
