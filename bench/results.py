@@ -348,15 +348,16 @@ def steps_table(records, family, sizes):
         lines.append(f"- {NAMES[p]}: from {family}-{sizes[0]} to {family}-{sizes[-1]}, the steps "
                      f"a run took grew with a log-log slope of {slope(steps):.2f} in N, the cost "
                      f"of a step with {slope(cost):.2f}.")
-        # Most of the step's growth explained by what moves: the cost per body integrated grows
-        # with less than half the slope of the step's cost.
-        explained = slope(per_body) < 0.5 * slope(cost)
+        # The share of the step's growth (its log-log slope) that the bodies integrated account
+        # for: all of it when the cost per body integrated stays flat, none when it grows as
+        # fast as the step's.
+        share = 1 - slope(per_body) / slope(cost) if slope(cost) > 0 else float("nan")
         follows.append(f"{NAMES[p]} {moving[0][1]:.2f} to {moving[-1][1]:.2f} moving cubes a "
                        f"step, µs per step with a slope of {slope(cost):.2f} and per (1 + moving "
-                       f"cubes) with {slope(per_body):.2f}, so the step's cost "
-                       f"{'follows what moves' if explained else 'grows beyond what moves'}")
-    lines.append(f"- What moves, {family}-N: {'; '.join(follows)} (a slope near 0 in the last: a "
-                 f"step costs what moves; near the step's own: it costs what exists).")
+                       f"cubes) with {slope(per_body):.2f}: what moves accounts for "
+                       f"{100 * share:.0f} % of the step's growth")
+    lines.append(f"- What moves, {family}-N: {'; '.join(follows)} (100 %: a step costs what "
+                 f"moves; 0 %: what exists, moving or not).")
     return "\n".join(out) + "\n\n" + "\n".join(lines)
 
 

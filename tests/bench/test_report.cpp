@@ -370,9 +370,8 @@ TEST(OmplLog, HasExactlyTheDocumentedStructure) {
          {"time REAL", "solved BOOLEAN", "status ENUM", "approximate solution BOOLEAN",
           "correct solution BOOLEAN", "graph states INTEGER", "solution length REAL",
           "solution segments INTEGER", "iterations INTEGER", "propagations INTEGER",
-          "moving body steps INTEGER", "action REAL",
-          "power REAL", "smoothness REAL", "rule rejections axis_only INTEGER",
-          "physics stops robot_touches_a_fixed_body INTEGER"})
+          "moving body steps INTEGER", "action REAL", "power REAL", "smoothness REAL",
+          "rule rejections axis_only INTEGER", "physics stops robot_touches_a_fixed_body INTEGER"})
       EXPECT_NE(std::find(props.begin(), props.end(), required), props.end()) << required;
     EXPECT_EQ(log.runs[static_cast<std::size_t>(p)].size(), 4u);
   }
@@ -425,11 +424,10 @@ TEST(RunsCsv, OneRowPerRunWithEveryFieldButTheControls) {
   const std::vector<std::string> lines = lines_of(read(dir.file("runs.csv")));
   ASSERT_EQ(lines.size(), records.size() + 1);
   const std::string& header = lines[0];
-  for (const char* column :
-       {"scene", "planner", "run", "seed", "status", "time", "success", "action", "power",
-        "smoothness", "duration", "path_length", "steps_checked", "moving_body_steps",
-        "wall_seconds", "rule_axis-only",
-        "rule_no-fixed-contact", "stop_robot touches a fixed body"})
+  for (const char* column : {"scene", "planner", "run", "seed", "status", "time", "success",
+                             "action", "power", "smoothness", "duration", "path_length",
+                             "steps_checked", "moving_body_steps", "wall_seconds", "rule_axis-only",
+                             "rule_no-fixed-contact", "stop_robot touches a fixed body"})
     EXPECT_NE(header.find(column), std::string::npos) << column;
   EXPECT_EQ(header.find("controls"), std::string::npos);
   const auto columns = std::count(header.begin(), header.end(), ',') + 1;
