@@ -26,7 +26,7 @@
 //                           numbers after it and each propagation's end are those of the 5-cube
 //                           scene, and the far cubes end every propagation as they began). So
 //                           (t_N - t_5) / (N - 5) is what one sleeping body costs a step while up
-//                           to 3 move, and t_N / t_5 the ratio of the scaling goals
+//                           to 3 move, and t_N / t_5 how much dearer that makes a step
 //   ClutterWrite/n:N        World::write_state alone, of the workload's start states in turn
 //                           (what a planner does before each propagation)
 //
