@@ -45,9 +45,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 PLANNERS = ["kpiece", "rrt", "est", "syclop-rrt", "syclop-est"]
 NAMES = {"kpiece": "KPIECE", "rrt": "RRT", "est": "EST", "syclop-rrt": "SyCLoP-RRT",
-         "syclop-est": "SyCLoP-EST"}
+         "syclop-est": "SyCLoP-EST", "sst": "SST"}
 SCENES = ["paper_a", "paper_b", "paper_c"]
-NAMES["sst"] = "SST"
 # The optimising planner's runs: objective, time limit [s], and the goal its median best cost
 # must reach on every scene, as a share of the best median of the five paper planners.
 OBJECTIVES = [("action", 10.0), ("smoothness", 30.0)]
@@ -138,10 +137,16 @@ def median(values):
     return statistics.median(values) if values else float("nan")
 
 
-def paper_tables(records, runs):
+def by_planner_and_scene(records):
+    """The records grouped by (planner, scene), in the order they were read."""
     by = {}
     for r in records:
         by.setdefault((r["planner"], r["scene"]), []).append(r)
+    return by
+
+
+def paper_tables(records, runs):
+    by = by_planner_and_scene(records)
     out = ["| planner | " + " | ".join(
         f"({s[-1]}) solved | ({s[-1]}) median time (OMPL's) | ({s[-1]}) outside propagation"
         for s in SCENES) + " |", "|---" * (1 + 3 * len(SCENES)) + "|"]
@@ -221,10 +226,8 @@ def robustness_readings(summary):
     return readings
 
 
-def optimising_table(records, objective, limit, runs, summary=None):
-    by = {}
-    for r in records:
-        by.setdefault((r["planner"], r["scene"]), []).append(r)
+def optimising_table(records, objective, runs, summary=None):
+    by = by_planner_and_scene(records)
     planners = PLANNERS + ["sst"]
     out = [f"| planner | " + " | ".join(f"({s[-1]}) solved | ({s[-1]}) median best {objective}"
                                         for s in SCENES) + " |", "|---" * (1 + 2 * len(SCENES)) + "|"]
@@ -320,9 +323,7 @@ def steps_table(records, family, sizes):
     ODE step each on these scenes) and the time per step per body integrated (the robot and the
     cubes in motion), all medians over the runs of each run's own figure; the log-log slopes of
     steps and cost, whose sum is about the time's, and whether the cost follows what moves."""
-    by = {}
-    for r in records:
-        by.setdefault((r["planner"], r["scene"]), []).append(r)
+    by = by_planner_and_scene(records)
     out = ["| planner | scene | solved | median steps a run | median µs per step | "
            "moving cubes per step, mean | µs per step per (1 + moving cubes) |",
            "|---|---|---|---|---|---|---|"]
@@ -476,7 +477,7 @@ summary.md.
 `physplan-bench {" ".join(str(f) for f in flags)}`; the report (summary.md has the pairwise tests
 and the cost at fixed times): `{shown(folder)}`.
 
-{optimising_table(load_records(folder), objective, limit, args.runs, folder / "summary.md")}
+{optimising_table(load_records(folder), objective, args.runs, folder / "summary.md")}
 """)
         written["optimising"] = f"""## An optimising planner: SST on the paper's criteria
 
