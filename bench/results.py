@@ -297,12 +297,11 @@ def free_path(family, n):
 
 def goal_lines(scaling, records, family, sizes):
     """Per planner: the goal (time sub-linear in N, at least 95 % solved where a path is free)."""
-    out = []
+    out, by = [], by_planner_and_scene(records)
     for p in SCALING_PLANNERS:
         found = re.search(rf"^- {re.escape(NAMES[p])}: .* log-log slope of (-?[0-9.]+)", scaling,
                           re.MULTILINE)
-        solved = {n: [r["success"] for r in records
-                      if r["planner"] == p and r["scene"] == f"{family}-{n}"] for n in sizes}
+        solved = {n: [r["success"] for r in by.get((p, f"{family}-{n}"), [])] for n in sizes}
         free = [n for n in sizes if free_path(family, n)]
         low = min(free, key=lambda n: sum(solved[n]) / max(len(solved[n]), 1), default=None)
         if found is None or low is None:
