@@ -45,9 +45,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 PLANNERS = ["kpiece", "rrt", "est", "syclop-rrt", "syclop-est"]
 NAMES = {"kpiece": "KPIECE", "rrt": "RRT", "est": "EST", "syclop-rrt": "SyCLoP-RRT",
-         "syclop-est": "SyCLoP-EST"}
+         "syclop-est": "SyCLoP-EST", "sst": "SST"}
 SCENES = ["paper_a", "paper_b", "paper_c"]
-NAMES["sst"] = "SST"
 # The optimising planner's runs: objective, time limit [s], and the goal its median best cost
 # must reach on every scene, as a share of the best median of the five paper planners.
 OBJECTIVES = [("action", 10.0), ("smoothness", 30.0)]
@@ -138,10 +137,16 @@ def median(values):
     return statistics.median(values) if values else float("nan")
 
 
-def paper_tables(records, runs):
+def by_planner_and_scene(records):
+    """The records grouped by (planner, scene), in the order they were read."""
     by = {}
     for r in records:
         by.setdefault((r["planner"], r["scene"]), []).append(r)
+    return by
+
+
+def paper_tables(records, runs):
+    by = by_planner_and_scene(records)
     out = ["| planner | " + " | ".join(
         f"({s[-1]}) solved | ({s[-1]}) median time (OMPL's) | ({s[-1]}) outside propagation"
         for s in SCENES) + " |", "|---" * (1 + 3 * len(SCENES)) + "|"]
@@ -221,10 +226,8 @@ def robustness_readings(summary):
     return readings
 
 
-def optimising_table(records, objective, limit, runs, summary=None):
-    by = {}
-    for r in records:
-        by.setdefault((r["planner"], r["scene"]), []).append(r)
+def optimising_table(records, objective, runs, summary=None):
+    by = by_planner_and_scene(records)
     planners = PLANNERS + ["sst"]
     out = [f"| planner | " + " | ".join(f"({s[-1]}) solved | ({s[-1]}) median best {objective}"
                                         for s in SCENES) + " |", "|---" * (1 + 2 * len(SCENES)) + "|"]
@@ -294,12 +297,11 @@ def free_path(family, n):
 
 def goal_lines(scaling, records, family, sizes):
     """Per planner: the goal (time sub-linear in N, at least 95 % solved where a path is free)."""
-    out = []
+    out, by = [], by_planner_and_scene(records)
     for p in SCALING_PLANNERS:
         found = re.search(rf"^- {re.escape(NAMES[p])}: .* log-log slope of (-?[0-9.]+)", scaling,
                           re.MULTILINE)
-        solved = {n: [r["success"] for r in records
-                      if r["planner"] == p and r["scene"] == f"{family}-{n}"] for n in sizes}
+        solved = {n: [r["success"] for r in by.get((p, f"{family}-{n}"), [])] for n in sizes}
         free = [n for n in sizes if free_path(family, n)]
         low = min(free, key=lambda n: sum(solved[n]) / max(len(solved[n]), 1), default=None)
         if found is None or low is None:
@@ -320,9 +322,7 @@ def steps_table(records, family, sizes):
     ODE step each on these scenes) and the time per step per body integrated (the robot and the
     cubes in motion), all medians over the runs of each run's own figure; the log-log slopes of
     steps and cost, whose sum is about the time's, and whether the cost follows what moves."""
-    by = {}
-    for r in records:
-        by.setdefault((r["planner"], r["scene"]), []).append(r)
+    by = by_planner_and_scene(records)
     out = ["| planner | scene | solved | median steps a run | median µs per step | "
            "moving cubes per step, mean | µs per step per (1 + moving cubes) |",
            "|---|---|---|---|---|---|---|"]
@@ -476,7 +476,7 @@ summary.md.
 `physplan-bench {" ".join(str(f) for f in flags)}`; the report (summary.md has the pairwise tests
 and the cost at fixed times): `{shown(folder)}`.
 
-{optimising_table(load_records(folder), objective, limit, args.runs, folder / "summary.md")}
+{optimising_table(load_records(folder), objective, args.runs, folder / "summary.md")}
 """)
         written["optimising"] = f"""## An optimising planner: SST on the paper's criteria
 
