@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "physplan/bench/runner.hpp"
 #include "physplan/cost.hpp"
 #include "physplan/knowledge/rule_registry.hpp"
@@ -200,14 +202,9 @@ void check_same_experiment(const Config& saved, const Config& now, const std::st
   if (saved.time_limit != now.time_limit) differs("another --time-limit");
   if (saved.seed != now.seed) differs("another --seed");
   if (saved.rules != now.rules) differs("another --no-rules setting");
-  const auto joined = [](const std::vector<std::string>& names) {
-    std::string text;
-    for (const std::string& n : names) text += (text.empty() ? "" : ",") + n;
-    return text;
-  };
   if (saved.rule_names != now.rule_names)
-    differs("other --rules (" + joined(saved.rule_names) + " then, " + joined(now.rule_names) +
-            " now)");
+    differs(fmt::format("other --rules ({} then, {} now)", fmt::join(saved.rule_names, ","),
+                        fmt::join(now.rule_names, ",")));
   const auto robustness = [](const Config& c) { return to_json(c).at("robustness"); };
   if (robustness(saved) != robustness(now))
     differs("another --robustness or --perturb (" + robustness(saved).dump() + " then, " +

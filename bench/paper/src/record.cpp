@@ -9,6 +9,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "physplan/hash.hpp"
 
 namespace physplan::bench {
@@ -60,9 +62,7 @@ json to_json(const Config& c) {
 std::string rules_in_words(const Config& c) {
   if (!c.rules) return "paper rules off";
   if (c.rule_names == std::vector<std::string>{"paper"}) return "paper rules on";
-  std::string names;
-  for (const std::string& n : c.rule_names) names += (names.empty() ? "" : ", ") + n;
-  return "rules " + names;
+  return fmt::format("rules {}", fmt::join(c.rule_names, ", "));
 }
 
 namespace {
