@@ -138,12 +138,11 @@ std::string summary_markdown(const Config& config, const BenchmarkSummary& s,
         "\n### Metrics over successful runs\n\n" + markdown(metrics_table(s, scene, length_unit));
     out += "\n### Rule rejections while planning\n\n";
     for (const std::string& line : rules_lines(s, scene)) out += "- " + line + "\n";
-    if (tests) out += "\n### Pairwise tests\n\n" + tests_section(s, records, scene, length_unit);
-    if (tests)
-      out += "\n### Best cost over time\n\n" + cost_section(config, s, records, scene, length_unit);
-    if (tests)
-      out += "\n### Robustness in perturbed worlds\n\n" +
-             robustness_section(config, s, records, scene);
+    if (!tests) return;
+    out += "\n### Pairwise tests\n\n" + tests_section(s, records, scene, length_unit);
+    out += "\n### Best cost over time\n\n" + cost_section(config, s, records, scene, length_unit);
+    out +=
+        "\n### Robustness in perturbed worlds\n\n" + robustness_section(config, s, records, scene);
   };
   for (const std::string& scene : s.scenes) section(scene, scene, true);
   section(kOverall, "Overall (every scene's runs pooled; pairwise tests are per scene)", false);
