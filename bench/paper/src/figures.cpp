@@ -171,13 +171,12 @@ void metric_figure(const std::string& file, const BenchmarkSummary& s,
   draw_bars(file, BarFigure{title, y, std::nullopt, "", {}, false}, groups, s.planners, bars);
 }
 
-// The robust success per group and planner: the mean over the checked runs with its interval,
-// on a fixed 0..100 % axis (a fraction's t interval cut at both ends).
+// The robust success per group and planner: the mean over the checked runs with its interval
+// (cut at 0 and 100 % by summarise_cell), on a fixed 0..100 % axis.
 void robustness_figure(const std::string& file, const BenchmarkSummary& s,
                        const std::vector<std::string>& groups) {
   Bars bars = bars_of(s, groups, Metric::kRobustness);
   for (auto& [key, bar] : bars) {
-    bar.ci = {std::max(bar.ci.low, 0.0), std::min(bar.ci.high, 100.0)};
     const CellSummary* c = s.find(key.first, key.second);
     if (c != nullptr && c->successes > 0 && c->stats.at(Metric::kRobustness).n == 0)
       bar.note = "not checked";

@@ -114,8 +114,10 @@ CellSummary summarise_cell(const std::string& scene, const std::string& planner,
   c.success = metrics::success_rate(c.successes, c.runs);
   for (const MetricInfo& info : metric_infos())
     c.stats[info.metric] = metrics::describe(values_of(runs, info.metric, time_limit));
-  c.stats[Metric::kRobustness] =
+  // A share's t interval may pass 0 or 100 %: cut here, once, for the table and the figure.
+  metrics::Statistics& robust = c.stats[Metric::kRobustness] =
       metrics::describe(values_of(runs, Metric::kRobustness, time_limit));
+  robust.mean_ci = {std::max(robust.mean_ci.low, 0.0), std::min(robust.mean_ci.high, 100.0)};
   if (planning > 0.0) c.outside_propagation = outside / planning;
   return c;
 }

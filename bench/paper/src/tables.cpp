@@ -2,7 +2,6 @@
 // The report's tables: see tables.hpp.
 #include "physplan/bench/tables.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -252,17 +251,14 @@ Table robustness_table(const BenchmarkSummary& s, const std::string& scene) {
            "95 % CI"},
           {},
           "lrrlrl"};
-  const auto cut = [](metrics::Interval i) {  // a fraction's t interval may pass 0 or 100 %
-    return metrics::Interval{std::max(i.low, 0.0), std::min(i.high, 100.0)};
-  };
   for (const std::string& planner : s.planners) {
     const CellSummary* c = s.find(scene, planner);
     if (c == nullptr) continue;
     const metrics::Statistics& st = c->stats.at(Metric::kRobustness);
-    t.rows.push_back(
-        {planner_label(planner), fmt::format("{}/{}", st.n, c->successes),
-         st.n > 0 ? num(st.mean) : kDash, st.n >= 2 ? interval(cut(st.mean_ci)) : kDash,
-         st.n > 0 ? num(st.median) : kDash, st.n >= 2 ? interval(st.median_ci) : kDash});
+    t.rows.push_back({planner_label(planner), fmt::format("{}/{}", st.n, c->successes),
+                      st.n > 0 ? num(st.mean) : kDash, st.n >= 2 ? interval(st.mean_ci) : kDash,
+                      st.n > 0 ? num(st.median) : kDash,
+                      st.n >= 2 ? interval(st.median_ci) : kDash});
   }
   return t;
 }

@@ -78,10 +78,12 @@ struct CellSummary {
   ///@{
   int runs = 0, successes = 0, exact = 0, approximate = 0;
   ///@}
-  metrics::Rate success;                        ///< successes / runs, Wilson 95 % CI
-  std::map<Metric, metrics::Statistics> stats;  ///< time_all over all runs, others successful
-  std::optional<double> outside_propagation;    ///< share of planning time not propagating
-  std::int64_t steps_checked = 0;               ///< steps the rules checked
+  metrics::Rate success;  ///< successes / runs, Wilson 95 % CI
+  /// time_all over all runs, the others over successful runs (kRobustness: its mean_ci cut to
+  /// [0, 100] %)
+  std::map<Metric, metrics::Statistics> stats;
+  std::optional<double> outside_propagation;  ///< share of planning time not propagating
+  std::int64_t steps_checked = 0;             ///< steps the rules checked
   ///@{
   std::map<std::string, std::int64_t> rule_rejections, physics_stops;  ///< summed over runs
   ///@}
