@@ -238,7 +238,7 @@ void World::set_canonical_quaternion(dBodyID body, const dReal* q) {
 bool World::holds(int slot, const Real* s) const {
   // The bits, not the values (-0.0 != 0.0, and a NaN never equals itself): the 13 words xor-ed
   // and or-ed together, no branch and no call into ODE (the world's own copy, held_).
-  const Real* h = &held_[kBodyStateSize * static_cast<std::size_t>(slot)];
+  const Real* h = held_of(slot);
   std::uint64_t differ = 0;
   for (int k = 0; k < kBodyStateSize; ++k) {
     std::uint64_t a = 0, b = 0;
@@ -252,7 +252,7 @@ bool World::holds(int slot, const Real* s) const {
 void World::hold(int slot) {
   // The live body's numbers, as ODE holds them, into the world's copy.
   const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
-  Real* h = &held_[kBodyStateSize * static_cast<std::size_t>(slot)];
+  Real* h = held_of(slot);
   std::memcpy(h + kPos, dBodyGetPosition(b), 3 * sizeof(Real));
   std::memcpy(h + kQuat, dBodyGetQuaternion(b), 4 * sizeof(Real));
   std::memcpy(h + kLinVel, dBodyGetLinearVel(b), 3 * sizeof(Real));
@@ -301,25 +301,21 @@ void World::write_state(StateView x) {
   find_contacts(queried_);
 }
 
-void World::read_body(int slot, Real* s) const {
-  std::memcpy(s, &held_[kBodyStateSize * static_cast<std::size_t>(slot)],
-              kBodyStateSize * sizeof(Real));
-}
-
 void World::read_state(MutableStateView x) const {
   std::copy(held_.begin(), held_.end(), x.begin());
 }
 
 void World::read_slots(std::span<const int> slots, MutableStateView x) const {
   for (int slot : slots)
-    read_body(slot, x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot);
+    std::copy_n(held_of(slot), kBodyStateSize,
+                x.data() + static_cast<std::ptrdiff_t>(kBodyStateSize) * slot);
 }
 
 void World::park(int slot) {
   // Its 13 numbers (velocities exactly zero) kept here; the ODE body destroyed, which leaves the
   // others in ODE's list in their order.
   const auto s = static_cast<std::size_t>(slot);
-  Real* kept = &held_[kBodyStateSize * s];
+  Real* kept = held_of(slot);
   std::fill(kept + kLinVel, kept + kBodyStateSize, 0.0);
   dBodyDestroy(bodies_[s]);
   bodies_[s] = nullptr;
@@ -336,7 +332,7 @@ void World::create_body(int slot, const Real* s) {
 }
 
 void World::unpark(int slot) {
-  create_body(slot, &held_[kBodyStateSize * static_cast<std::size_t>(slot)]);
+  create_body(slot, held_of(slot));
   reorder_from_ = std::min(reorder_from_, slot);
 }
 
@@ -349,7 +345,7 @@ void World::reorder_bodies() {
     dBodyID& b = bodies_[static_cast<std::size_t>(slot)];
     if (b == nullptr) continue;
     dBodyDestroy(b);
-    create_body(slot, &held_[kBodyStateSize * static_cast<std::size_t>(slot)]);
+    create_body(slot, held_of(slot));
   }
   reorder_from_ = slot_count();
 }
@@ -503,11 +499,10 @@ void World::find_contacts(std::span<const int> queried) {
 }
 
 bool World::is_still(int slot, std::size_t floor_contacts) const {
-  std::array<Real, kBodyStateSize> x{};
-  read_body(slot, x.data());
-  const Real* v = &x[kLinVel];
-  const Real* w = &x[kAngVel];
-  const Real* q = &x[kQuat];
+  const Real* x = held_of(slot);
+  const Real* v = x + kLinVel;
+  const Real* w = x + kAngVel;
+  const Real* q = x + kQuat;
   for (int k = 0; k < 3; ++k)
     if (!(std::fabs(v[k]) < kRestLinearSpeed && std::fabs(w[k]) < kRestAngularSpeed)) return false;
   // Standing on a cap: every corner of the cap nearer the floor is a floor contact (below
@@ -581,8 +576,7 @@ StepResult World::step(Real fx, Real fy) {
     dBodyID b = bodies_[static_cast<std::size_t>(slot)];
     set_canonical_quaternion(b, dBodyGetQuaternion(b));
     hold(slot);
-    held_writable_[static_cast<std::size_t>(slot)] =
-        is_writable(&held_[kBodyStateSize * static_cast<std::size_t>(slot)]) ? 1 : 0;
+    held_writable_[static_cast<std::size_t>(slot)] = is_writable(held_of(slot)) ? 1 : 0;
     moved_.push_back(slot);
   }
   stepped_.assign(awake_.begin(), awake_.end());
@@ -599,8 +593,7 @@ Real World::energy() const {
     const dBodyID b = bodies_[static_cast<std::size_t>(slot)];
     const dMass& m = masses_[static_cast<std::size_t>(slot)];
     if (b == nullptr) {  // parked: at rest
-      e -= m.mass * g.dot(Eigen::Map<const Eigen::Vector3d>(
-                        &held_[kBodyStateSize * static_cast<std::size_t>(slot)]));
+      e -= m.mass * g.dot(Eigen::Map<const Eigen::Vector3d>(held_of(slot)));
       continue;
     }
     const Eigen::Map<const Eigen::Vector3d> v(dBodyGetLinearVel(b));

@@ -210,7 +210,11 @@ class World {
   bool is_still(int slot, std::size_t floor_contacts) const;
   bool holds(int slot, const Real* s) const;  ///< the slot's 13 numbers are s's, bit for bit
   void hold(int slot);                        ///< a live slot's numbers from ODE into held_
-  void read_body(int slot, Real* s) const;    ///< the slot's 13 numbers (held_)
+  /// The slot's 13 numbers in held_.
+  Real* held_of(int slot) { return &held_[kBodyStateSize * static_cast<std::size_t>(slot)]; }
+  const Real* held_of(int slot) const {
+    return &held_[kBodyStateSize * static_cast<std::size_t>(slot)];
+  }
   void park(int slot);    ///< frozen: its numbers kept in held_, its ODE body destroyed
   void unpark(int slot);  ///< woken or written: its ODE body made again, from held_
   void create_body(int slot, const Real* s);  ///< a new ODE body for the slot, holding s
