@@ -272,12 +272,14 @@ void World::write_state(StateView x) {
   for (std::size_t slot = 0; slot < bodies_.size(); ++slot) {
     const Real* s = x.data() + kBodyStateSize * slot;
     if (held_writable_[slot] != 0 && holds(static_cast<int>(slot), s)) continue;
+    // Writable numbers left here differ from the held ones (held_writable_ is whether those are
+    // writable): only the numbers put in place of unwritable ones may be held already.
     if (!is_writable(s)) {  // at rest at the origin: harmless to ODE and FCL, never stepped
       static constexpr Real kAtRest[kBodyStateSize] = {0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
       s = kAtRest;
       written_degenerate_ = true;
+      if (holds(static_cast<int>(slot), s)) continue;
     }
-    if (holds(static_cast<int>(slot), s)) continue;
     if (bodies_[slot] == nullptr) unpark(static_cast<int>(slot));
     dBodyID b = bodies_[slot];
     dBodySetPosition(b, s[kPos], s[kPos + 1], s[kPos + 2]);
