@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "physplan/rng.hpp"
@@ -12,8 +13,6 @@
 namespace physplan::physics {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // printf into a std::string (physics has no formatting library).
 template <typename... Args>
@@ -38,7 +37,7 @@ double factor(Rng& rng, double a) {
 // A point uniform in the disc of radius r (the square root makes the area uniform).
 Eigen::Vector2d disc_point(Rng& rng, double r) {
   const double radius = r * std::sqrt(rng.uniform01());
-  const double angle = 2.0 * kPi * rng.uniform01();
+  const double angle = 2.0 * std::numbers::pi * rng.uniform01();
   return {radius * std::cos(angle), radius * std::sin(angle)};
 }
 
