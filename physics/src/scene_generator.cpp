@@ -103,8 +103,9 @@ bool fits(const BodySpec& body, const std::vector<BodySpec>& placed, const Clutt
   }
   for (const auto& p : {s.start, s.goal}) {
     const Eigen::Vector2d at(p[0], p[1]);
-    if (footprint_distance(body, at) < robot_clearance(body, s.robot_radius) + s.gap) return false;
-    if (s.lane > 0.0 && footprint_distance(body, at) < s.lane / 2 + s.gap) return false;
+    const double d = footprint_distance(body, at);
+    if (d < robot_clearance(body, s.robot_radius) + s.gap) return false;
+    if (s.lane > 0.0 && d < s.lane / 2 + s.gap) return false;
   }
   return s.lane == 0.0 || penetration_depth(body, lane) <= -s.gap;
 }
