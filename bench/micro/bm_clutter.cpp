@@ -49,6 +49,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "bm_support.hpp"
@@ -287,18 +288,13 @@ void run_write(benchmark::State& state, int n) {
 int register_all() {
   for (int n : {5, 100, 1000}) {
     const std::string name = "n:" + std::to_string(n);
-    benchmark::RegisterBenchmark(("ClutterStep/" + name + "/asleep").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, Variant::kAsleep); })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("ClutterStep/" + name + "/awake").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, Variant::kAwake); })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("ClutterStep/" + name + "/alone").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, Variant::kAlone); })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("ClutterStep/" + name + "/same_motion").c_str(),
-                                 [n](benchmark::State& s) { run_step(s, n, Variant::kSameMotion); })
-        ->Unit(benchmark::kMillisecond);
+    for (const auto& [label, variant] :
+         {std::pair{"asleep", Variant::kAsleep}, std::pair{"awake", Variant::kAwake},
+          std::pair{"alone", Variant::kAlone}, std::pair{"same_motion", Variant::kSameMotion}})
+      benchmark::RegisterBenchmark(
+          ("ClutterStep/" + name + "/" + label).c_str(),
+          [n, variant = variant](benchmark::State& s) { run_step(s, n, variant); })
+          ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ClutterWrite/" + name).c_str(), [n](benchmark::State& s) {
       run_write(s, n);
     })->Unit(benchmark::kMillisecond);
@@ -306,7 +302,7 @@ int register_all() {
   return 0;
 }
 
-// physplan-micro links benchmark_main: register at static initialisation.
+// physplan-micro's main (main.cpp) runs what is registered: register at static initialisation.
 const int kRegistered = register_all();
 
 }  // namespace

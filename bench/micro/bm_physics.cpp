@@ -95,7 +95,7 @@ int register_all() {
   return 0;
 }
 
-// physplan-micro links benchmark_main: register at static initialisation.
+// physplan-micro's main (main.cpp) runs what is registered: register at static initialisation.
 const int kRegistered = register_all();
 
 }  // namespace
